@@ -1,0 +1,84 @@
+"""The F-16 demo: a trimmed flight of 60 s and an elevator doublet at xcg 0.30, flown with
+fmpy from dist/F16.fmu; CSV and PNG files under out/."""
+
+import argparse
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from flightfmu.f16 import doublet, fly  # noqa: E402
+
+DEG = 180.0 / math.pi
+
+
+def save_csv(path, rows):
+    np.savetxt(path, rows.view((float, len(rows.dtype.names))), delimiter=",", header=",".join(rows.dtype.names), comments="")
+
+
+def plot(path, rows, title, panels):
+    fig, axes = plt.subplots(len(panels), 1, figsize=(9, 2.1 * len(panels)), sharex=True)
+    for ax, (label, curves) in zip(axes, panels):
+        for name, scale, style in curves:
+            ax.plot(rows["time"], rows[name] * scale, style, label=name)
+        ax.set_ylabel(label)
+        ax.grid(True, alpha=0.3)
+        if len(curves) > 1:
+            ax.legend(loc="best", fontsize=8)
+    axes[-1].set_xlabel("time [s]")
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--dist", default="dist")
+    parser.add_argument("--out", default="out")
+    args = parser.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    fmu = os.path.join(args.dist, "F16.fmu")
+    written = []
+
+    rows, trim = fly(fmu, stop_time=60.0)
+    csv, png = os.path.join(args.out, "f16_trimmed.csv"), os.path.join(args.out, "f16_trimmed.png")
+    save_csv(csv, rows)
+    dh, dvt = rows["h"][-1] - rows["h"][0], rows["vt"][-1] - rows["vt"][0]
+    plot(png, rows, f"F-16 trimmed at 153 m/s, sea level, xcg 0.35: 60 s with the trim inputs (Δh {dh:.2e} m, ΔV {dvt:.2e} m/s)", [
+        ("altitude [m]", [("h", 1.0, "b-")]),
+        ("airspeed [m/s]", [("vt", 1.0, "b-")]),
+        ("angles [deg]", [("alpha", DEG, "b-"), ("theta", DEG, "r--")]),
+        ("elevator [deg]", [("elevator", DEG, "b-")]),
+    ])
+    written += [csv, png]
+    print(f"trimmed flight: throttle {trim['trim_throttle']:.4f}, elevator {trim['trim_elevator'] * DEG:.4f} deg; "
+          f"after 60 s altitude changed {dh:.3e} m, airspeed {dvt:.3e} m/s")
+
+    rows, trim = fly(fmu, parameters={"xcg": 0.30}, stop_time=20.0, elevator=doublet)
+    csv, png = os.path.join(args.out, "f16_doublet.csv"), os.path.join(args.out, "f16_doublet.png")
+    save_csv(csv, rows)
+    plot(png, rows, "F-16 elevator doublet (±2° for 1 s each) at xcg 0.30, 153 m/s, sea level", [
+        ("elevator [deg]", [("elevator_cmd", DEG, "k--"), ("elevator", DEG, "b-")]),
+        ("alpha [deg]", [("alpha", DEG, "b-")]),
+        ("q [deg/s]", [("q", DEG, "b-")]),
+        ("nz [g]", [("nz", 1.0, "b-")]),
+        ("theta [deg]", [("theta", DEG, "b-")]),
+        ("altitude [m]", [("h", 1.0, "b-")]),
+        ("airspeed [m/s]", [("vt", 1.0, "b-")]),
+    ])
+    written += [csv, png]
+    i = np.argmax(np.abs(rows["nz"] - 1.0))
+    print(f"doublet: largest load factor change {rows['nz'][i] - 1.0:+.2f} g at t = {rows['time'][i]:.2f} s, "
+          f"alpha from {rows['alpha'].min() * DEG:.2f} to {rows['alpha'].max() * DEG:.2f} deg")
+    print("wrote:\n  " + "\n  ".join(os.path.abspath(p) for p in written))
+
+
+if __name__ == "__main__":
+    main()

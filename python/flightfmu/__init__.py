@@ -1,0 +1,1 @@
+"""Python side of flightfmu: flying the FMUs in dist/ with fmpy, and drawing the results."""

@@ -1,0 +1,14 @@
+import os
+import sys
+
+import pytest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "python"))
+
+
+def dist(name: str) -> str:
+    path = os.path.join(ROOT, "dist", name)
+    if not os.path.exists(path):
+        pytest.fail(f"{path} is missing: run `cargo xtask dist` (or `cargo xtask test`) first")
+    return path

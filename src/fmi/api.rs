@@ -1,0 +1,514 @@
+//! The 34 FMI 2.0 functions, generic over the model: the only place where C pointers are
+//! touched. Every entry catches panics (they never cross into C: the instance goes to the
+//! fatal state and fmi2Fatal is returned) and checks every pointer it is given.
+//! [`crate::export_fmu!`] exports them under their C names.
+
+use std::any::Any;
+use std::ffi::{c_char, CStr, CString};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use super::description::fnv1a64;
+use super::ffi::*;
+use super::instance::{allowed, Instance, Refused, Snapshot};
+use super::log::{Log, Severity};
+use super::model::Model;
+use super::values::Value;
+
+/// What an fmi2Component points to.
+struct Handle<M: Model> {
+    tag: u64,
+    instance: Instance<M>,
+}
+
+/// What an fmi2FMUstate points to.
+struct StateHandle<M: Model> {
+    tag: u64,
+    snapshot: Snapshot<M>,
+}
+
+/// Tags that tell our pointers from foreign or mixed-up ones (another model's instance, an
+/// instance passed as a state).
+fn instance_tag<M: Model>() -> u64 {
+    fnv1a64(M::info().identifier.as_bytes(), 0x1157_a9ce_0000_0001)
+}
+fn state_tag<M: Model>() -> u64 {
+    fnv1a64(M::info().identifier.as_bytes(), 0x57a7_e000_0000_0002)
+}
+
+unsafe fn handle<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Handle<M>> {
+    let handle = (c as *mut Handle<M>).as_mut()?;
+    (handle.tag == instance_tag::<M>()).then_some(handle)
+}
+
+fn panic_message(panic: &(dyn Any + Send)) -> String {
+    if let Some(s) = panic.downcast_ref::<&str>() {
+        s.to_string()
+    } else if let Some(s) = panic.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "panic".to_string()
+    }
+}
+
+/// Runs `body` on the instance behind `c`, turning a panic into fmi2Fatal.
+unsafe fn with_instance<M: Model>(
+    c: fmi2Component,
+    function: &'static str,
+    body: impl FnOnce(&mut Instance<M>) -> Result<fmi2Status, Refused>,
+) -> fmi2Status {
+    // Without a valid instance there is no logger to explain this: only the status is left.
+    let Some(handle) = handle::<M>(c) else { return fmi2Error };
+    let result = catch_unwind(AssertUnwindSafe(|| body(&mut handle.instance)));
+    match result {
+        Ok(Ok(status)) | Ok(Err(status)) => status,
+        Err(panic) => {
+            handle.instance.fatal(function, &panic_message(&*panic));
+            fmi2Fatal
+        }
+    }
+}
+
+fn done(result: Result<(), Refused>) -> Result<fmi2Status, Refused> {
+    result.map(|()| fmi2OK)
+}
+
+/// A C array as a slice; `None` for a NULL pointer with a non-zero length.
+unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+    if n == 0 {
+        Some(&[])
+    } else if p.is_null() {
+        None
+    } else {
+        Some(std::slice::from_raw_parts(p, n))
+    }
+}
+
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+    if n == 0 {
+        Some(&mut [])
+    } else if p.is_null() {
+        None
+    } else {
+        Some(std::slice::from_raw_parts_mut(p, n))
+    }
+}
+
+fn null(instance: &Instance<impl Model>, function: &str, argument: &str) -> Refused {
+    instance.refuse(function, &format!("{argument} is NULL"))
+}
+
+unsafe fn c_str<'a>(p: fmi2String) -> Option<&'a str> {
+    if p.is_null() {
+        None
+    } else {
+        CStr::from_ptr(p).to_str().ok()
+    }
+}
+
+pub fn get_types_platform() -> *const c_char {
+    TYPES_PLATFORM.as_ptr() as *const c_char
+}
+
+pub fn get_version() -> *const c_char {
+    VERSION.as_ptr() as *const c_char
+}
+
+pub unsafe fn instantiate<M: Model>(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    guid: fmi2String,
+    _resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        let (logger, environment) = match functions.as_ref() {
+            Some(f) => (f.logger, f.componentEnvironment),
+            None => (None, std::ptr::null_mut()),
+        };
+        let name = c_str(instance_name).unwrap_or("");
+        let log = Log::new(logger, environment, name, logging_on != fmi2False);
+        let refuse = |message: String| {
+            log.message(Severity::Error, &format!("fmi2Instantiate: {message}"));
+            std::ptr::null_mut()
+        };
+        let info = M::info();
+        if name.trim().is_empty() {
+            return refuse("instanceName must be a non-empty string".into());
+        }
+        if fmu_type != fmi2CoSimulation {
+            return refuse(format!("{} supports fmi2CoSimulation only (fmuType = {fmu_type})", info.identifier));
+        }
+        let expected = info.guid();
+        match c_str(guid) {
+            Some(g) if g == expected => {}
+            g => {
+                return refuse(format!(
+                    "GUID {} does not match this binary's {expected}: the modelDescription.xml is not this FMU's",
+                    g.unwrap_or("(NULL)")
+                ))
+            }
+        }
+        log.event(&format!("instantiated {} {expected}", info.identifier));
+        let handle = Box::new(Handle { tag: instance_tag::<M>(), instance: Instance::<M>::new(log) });
+        Box::into_raw(handle) as fmi2Component
+    }));
+    result.unwrap_or(std::ptr::null_mut())
+}
+
+pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
+    if handle::<M>(c).is_some() {
+        let _ = catch_unwind(AssertUnwindSafe(|| {
+            let mut handle = Box::from_raw(c as *mut Handle<M>);
+            handle.tag = 0;
+            drop(handle);
+        }));
+    }
+}
+
+pub unsafe fn set_debug_logging<M: Model>(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n_categories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    const F: &str = "fmi2SetDebugLogging";
+    with_instance::<M>(c, F, |i| {
+        let Some(pointers) = slice(categories, n_categories) else { return Err(null(i, F, "categories")) };
+        let mut names = Vec::with_capacity(pointers.len());
+        for &p in pointers {
+            match c_str(p) {
+                Some(name) => names.push(name),
+                None => return Err(i.refuse(F, "a category is NULL or not UTF-8")),
+            }
+        }
+        done(i.set_debug_logging(logging_on != fmi2False, &names))
+    })
+}
+
+pub unsafe fn setup_experiment<M: Model>(
+    c: fmi2Component,
+    _tolerance_defined: fmi2Boolean,
+    _tolerance: fmi2Real,
+    start_time: fmi2Real,
+    stop_time_defined: fmi2Boolean,
+    stop_time: fmi2Real,
+) -> fmi2Status {
+    with_instance::<M>(c, "fmi2SetupExperiment", |i| {
+        done(i.setup_experiment(start_time, (stop_time_defined != fmi2False).then_some(stop_time)))
+    })
+}
+
+pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    with_instance::<M>(c, "fmi2EnterInitializationMode", |i| done(i.enter_initialization_mode()))
+}
+
+pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    with_instance::<M>(c, "fmi2ExitInitializationMode", |i| done(i.exit_initialization_mode()))
+}
+
+pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
+    with_instance::<M>(c, "fmi2Terminate", |i| done(i.terminate()))
+}
+
+pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
+    with_instance::<M>(c, "fmi2Reset", |i| done(i.reset()))
+}
+
+unsafe fn get<M: Model, T>(
+    c: fmi2Component,
+    function: &'static str,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut T,
+    read: impl FnMut(&Value) -> Option<T>,
+) -> fmi2Status {
+    with_instance::<M>(c, function, |i| {
+        let Some(vrs) = slice(vr, nvr) else { return Err(null(i, function, "vr[]")) };
+        let Some(out) = slice_mut(value, nvr) else { return Err(null(i, function, "value[]")) };
+        done(i.get(function, vrs, out, read))
+    })
+}
+
+pub unsafe fn get_real<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
+    get::<M, _>(c, "fmi2GetReal", vr, nvr, value, |v| match v {
+        Value::Real(r) => Some(*r),
+        _ => None,
+    })
+}
+
+pub unsafe fn get_integer<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status {
+    get::<M, _>(c, "fmi2GetInteger", vr, nvr, value, |v| match v {
+        Value::Integer(i) => Some(*i),
+        _ => None,
+    })
+}
+
+pub unsafe fn get_boolean<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) -> fmi2Status {
+    get::<M, _>(c, "fmi2GetBoolean", vr, nvr, value, |v| match v {
+        Value::Boolean(b) => Some(if *b { fmi2True } else { fmi2False }),
+        _ => None,
+    })
+}
+
+/// The strings stay valid until the next call that changes them, as the standard requires.
+pub unsafe fn get_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
+    get::<M, _>(c, "fmi2GetString", vr, nvr, value, |v| match v {
+        Value::String(s) => Some(s.as_ptr()),
+        _ => None,
+    })
+}
+
+unsafe fn set<M: Model, T: Copy>(
+    c: fmi2Component,
+    function: &'static str,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const T,
+    convert: impl Fn(T) -> Result<Value, String>,
+) -> fmi2Status {
+    with_instance::<M>(c, function, |i| {
+        let Some(vrs) = slice(vr, nvr) else { return Err(null(i, function, "vr[]")) };
+        let Some(inputs) = slice(value, nvr) else { return Err(null(i, function, "value[]")) };
+        let mut values = Vec::with_capacity(nvr);
+        for (vr, &v) in vrs.iter().zip(inputs) {
+            match convert(v) {
+                Ok(v) => values.push(v),
+                Err(message) => return Err(i.refuse(function, &format!("value reference {vr}: {message}"))),
+            }
+        }
+        done(i.set(function, vrs, values))
+    })
+}
+
+pub unsafe fn set_real<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
+    set::<M, _>(c, "fmi2SetReal", vr, nvr, value, |v| Ok(Value::Real(v)))
+}
+
+pub unsafe fn set_integer<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status {
+    set::<M, _>(c, "fmi2SetInteger", vr, nvr, value, |v| Ok(Value::Integer(v)))
+}
+
+pub unsafe fn set_boolean<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> fmi2Status {
+    set::<M, _>(c, "fmi2SetBoolean", vr, nvr, value, |v| Ok(Value::Boolean(v != fmi2False)))
+}
+
+pub unsafe fn set_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
+    set::<M, _>(c, "fmi2SetString", vr, nvr, value, |p| {
+        if p.is_null() {
+            return Err("the string is NULL".into());
+        }
+        let s = CStr::from_ptr(p);
+        s.to_str().map_err(|_| "the string is not UTF-8".to_string())?;
+        Ok(Value::String(CString::from(s)))
+    })
+}
+
+unsafe fn state_handle<'a, M: Model>(state: fmi2FMUstate) -> Option<&'a mut StateHandle<M>> {
+    let handle = (state as *mut StateHandle<M>).as_mut()?;
+    (handle.tag == state_tag::<M>()).then_some(handle)
+}
+
+/// Stores `snapshot` in `*state`: over the one there, or in a new one.
+unsafe fn put_state<M: Model>(state: *mut fmi2FMUstate, snapshot: Snapshot<M>) {
+    match state_handle::<M>(*state) {
+        Some(existing) => existing.snapshot = snapshot,
+        None => *state = Box::into_raw(Box::new(StateHandle { tag: state_tag::<M>(), snapshot })) as fmi2FMUstate,
+    }
+}
+
+pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    const F: &str = "fmi2GetFMUstate";
+    with_instance::<M>(c, F, |i| {
+        i.expect(F, allowed::ALIVE)?;
+        if state.is_null() {
+            return Err(null(i, F, "FMUstate"));
+        }
+        put_state(state, i.snapshot());
+        Ok(fmi2OK)
+    })
+}
+
+pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    const F: &str = "fmi2SetFMUstate";
+    with_instance::<M>(c, F, |i| {
+        i.expect(F, allowed::ALIVE)?;
+        let Some(saved) = state_handle::<M>(state) else {
+            return Err(i.refuse(F, "FMUstate is NULL or not a state of this FMU"));
+        };
+        i.restore(&saved.snapshot);
+        Ok(fmi2OK)
+    })
+}
+
+pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    const F: &str = "fmi2FreeFMUstate";
+    with_instance::<M>(c, F, |i| {
+        i.expect(F, allowed::ALIVE)?;
+        if state.is_null() || (*state).is_null() {
+            return Ok(fmi2OK); // nothing to free
+        }
+        if state_handle::<M>(*state).is_none() {
+            return Err(i.refuse(F, "FMUstate is not a state of this FMU"));
+        }
+        let mut handle = Box::from_raw(*state as *mut StateHandle<M>);
+        handle.tag = 0;
+        drop(handle);
+        *state = std::ptr::null_mut();
+        Ok(fmi2OK)
+    })
+}
+
+pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+    const F: &str = "fmi2SerializedFMUstateSize";
+    with_instance::<M>(c, F, |i| {
+        i.expect(F, allowed::ALIVE)?;
+        let Some(saved) = state_handle::<M>(state) else {
+            return Err(i.refuse(F, "FMUstate is NULL or not a state of this FMU"));
+        };
+        let Some(size) = size.as_mut() else { return Err(null(i, F, "size")) };
+        *size = i.serialize(&saved.snapshot).len();
+        Ok(fmi2OK)
+    })
+}
+
+pub unsafe fn serialize_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> fmi2Status {
+    const F: &str = "fmi2SerializeFMUstate";
+    with_instance::<M>(c, F, |i| {
+        i.expect(F, allowed::ALIVE)?;
+        let Some(saved) = state_handle::<M>(state) else {
+            return Err(i.refuse(F, "FMUstate is NULL or not a state of this FMU"));
+        };
+        let blob = i.serialize(&saved.snapshot);
+        if size != blob.len() {
+            return Err(i.refuse(F, &format!("size = {size}, but the state takes {} bytes (fmi2SerializedFMUstateSize)", blob.len())));
+        }
+        let Some(out) = slice_mut(bytes as *mut u8, size) else { return Err(null(i, F, "serializedState")) };
+        out.copy_from_slice(&blob);
+        Ok(fmi2OK)
+    })
+}
+
+pub unsafe fn deserialize_fmu_state<M: Model>(c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
+    const F: &str = "fmi2DeSerializeFMUstate";
+    with_instance::<M>(c, F, |i| {
+        i.expect(F, allowed::ALIVE)?;
+        let Some(blob) = slice(bytes as *const u8, size) else { return Err(null(i, F, "serializedState")) };
+        if state.is_null() {
+            return Err(null(i, F, "FMUstate"));
+        }
+        match i.deserialize(blob) {
+            Ok(snapshot) => {
+                put_state(state, snapshot);
+                Ok(fmi2OK)
+            }
+            Err(message) => Err(i.refuse(F, &format!("refused: {message}"))),
+        }
+    })
+}
+
+pub unsafe fn get_directional_derivative<M: Model>(
+    c: fmi2Component,
+    _unknowns: *const fmi2ValueReference,
+    _n_unknowns: usize,
+    _knowns: *const fmi2ValueReference,
+    _n_knowns: usize,
+    _dv_known: *const fmi2Real,
+    _dv_unknown: *mut fmi2Real,
+) -> fmi2Status {
+    const F: &str = "fmi2GetDirectionalDerivative";
+    with_instance::<M>(c, F, |i| {
+        i.expect(F, allowed::GET)?;
+        Err(i.refuse(F, "not provided by this FMU (providesDirectionalDerivative = false)"))
+    })
+}
+
+pub unsafe fn set_real_input_derivatives<M: Model>(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *const fmi2Real,
+) -> fmi2Status {
+    const F: &str = "fmi2SetRealInputDerivatives";
+    with_instance::<M>(c, F, |i| {
+        i.expect(F, allowed::SET)?;
+        Err(i.refuse(F, "this FMU holds its inputs constant over a step (canInterpolateInputs = false)"))
+    })
+}
+
+pub unsafe fn get_real_output_derivatives<M: Model>(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
+    const F: &str = "fmi2GetRealOutputDerivatives";
+    with_instance::<M>(c, F, |i| {
+        i.expect(F, allowed::OUTPUT_DERIVATIVES)?;
+        Err(i.refuse(F, "this FMU provides no output derivatives (maxOutputDerivativeOrder = 0)"))
+    })
+}
+
+pub unsafe fn do_step<M: Model>(
+    c: fmi2Component,
+    current_communication_point: fmi2Real,
+    communication_step_size: fmi2Real,
+    _no_set_fmu_state_prior_to_current_point: fmi2Boolean,
+) -> fmi2Status {
+    with_instance::<M>(c, "fmi2DoStep", |i| done(i.do_step(current_communication_point, communication_step_size)))
+}
+
+pub unsafe fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
+    const F: &str = "fmi2CancelStep";
+    with_instance::<M>(c, F, |i| {
+        Err(i.refuse(F, "no step is in progress: fmi2DoStep returns only when the step is done (canRunAsynchronuously = false)"))
+    })
+}
+
+/// The status functions: what this FMU can answer, and fmi2Discard for what it cannot
+/// (no step is ever pending).
+unsafe fn status<M: Model, T>(
+    c: fmi2Component,
+    function: &'static str,
+    value: *mut T,
+    answer: impl FnOnce(&Instance<M>) -> Option<T>,
+    unanswerable: &str,
+) -> fmi2Status {
+    with_instance::<M>(c, function, |i| {
+        i.expect(function, allowed::STATUS)?;
+        let Some(out) = value.as_mut() else { return Err(null(i, function, "value")) };
+        match answer(i) {
+            Some(v) => {
+                *out = v;
+                Ok(fmi2OK)
+            }
+            None => Ok(i.discard(function, unanswerable)),
+        }
+    })
+}
+
+const NOT_PENDING: &str = "this status kind is not available: this FMU never returns fmi2Pending";
+
+pub unsafe fn get_status<M: Model>(c: fmi2Component, _kind: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
+    status::<M, _>(c, "fmi2GetStatus", value, |_| None, NOT_PENDING)
+}
+
+pub unsafe fn get_real_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+    status::<M, _>(c, "fmi2GetRealStatus", value, |i| (kind == fmi2LastSuccessfulTime).then(|| i.time()), "only fmi2LastSuccessfulTime is a Real status")
+}
+
+pub unsafe fn get_integer_status<M: Model>(c: fmi2Component, _kind: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status {
+    status::<M, _>(c, "fmi2GetIntegerStatus", value, |_| None, "FMI 2.0 defines no Integer status")
+}
+
+pub unsafe fn get_boolean_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+    // The FMU never asks to end the simulation on its own.
+    status::<M, _>(c, "fmi2GetBooleanStatus", value, |_| (kind == fmi2Terminated).then_some(fmi2False), "only fmi2Terminated is a Boolean status")
+}
+
+pub unsafe fn get_string_status<M: Model>(c: fmi2Component, _kind: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
+    status::<M, _>(c, "fmi2GetStringStatus", value, |_| None, NOT_PENDING)
+}

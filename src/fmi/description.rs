@@ -1,0 +1,377 @@
+//! What a model declares about itself, and the `modelDescription.xml` written from it.
+//!
+//! Each model lists its variables once, in Rust (see [`crate::model_variables!`]); the XML
+//! in the `.fmu`, the GUID and the layer's checks of every get and set all come from that one
+//! list, so the description and the code cannot disagree.
+
+use std::fmt::Write;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+/// The type of a variable, with its start value (for outputs: the value before
+/// initialization computes it).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Start {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(&'static str),
+}
+
+impl Start {
+    pub fn type_name(&self) -> &'static str {
+        match self {
+            Start::Real(_) => "Real",
+            Start::Integer(_) => "Integer",
+            Start::Boolean(_) => "Boolean",
+            Start::String(_) => "String",
+        }
+    }
+}
+
+/// One scalar variable. Its value reference is its position in the model's list.
+#[derive(Clone, Copy, Debug)]
+pub struct Variable {
+    pub name: &'static str,
+    pub description: &'static str,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub start: Start,
+    /// Unit of a Real (one of [`UNITS`]), "" for none.
+    pub unit: &'static str,
+    /// Valid range (Real and Integer); a value outside it is refused. Infinite: no bound.
+    pub min: f64,
+    pub max: f64,
+    /// Inputs this output depends on at the same communication point (none: outputs are
+    /// computed from the state at the end of a step).
+    pub depends_on: &'static [&'static str],
+}
+
+impl Variable {
+    const fn new(name: &'static str, unit: &'static str, description: &'static str, start: Start) -> Self {
+        Variable {
+            name,
+            description,
+            causality: Causality::Local,
+            variability: Variability::Continuous,
+            start,
+            unit,
+            min: f64::NEG_INFINITY,
+            max: f64::INFINITY,
+            depends_on: &[],
+        }
+    }
+
+    /// A fixed Real parameter.
+    pub const fn parameter(name: &'static str, unit: &'static str, start: f64, description: &'static str) -> Self {
+        Variable::new(name, unit, description, Start::Real(start)).causality(Causality::Parameter, Variability::Fixed)
+    }
+    pub const fn integer_parameter(name: &'static str, start: i32, description: &'static str) -> Self {
+        Variable::new(name, "", description, Start::Integer(start)).causality(Causality::Parameter, Variability::Fixed)
+    }
+    pub const fn boolean_parameter(name: &'static str, start: bool, description: &'static str) -> Self {
+        Variable::new(name, "", description, Start::Boolean(start)).causality(Causality::Parameter, Variability::Fixed)
+    }
+    pub const fn string_parameter(name: &'static str, start: &'static str, description: &'static str) -> Self {
+        Variable::new(name, "", description, Start::String(start)).causality(Causality::Parameter, Variability::Fixed)
+    }
+    /// A continuous Real input.
+    pub const fn input(name: &'static str, unit: &'static str, start: f64, description: &'static str) -> Self {
+        Variable::new(name, unit, description, Start::Real(start)).causality(Causality::Input, Variability::Continuous)
+    }
+    /// A continuous Real output.
+    pub const fn output(name: &'static str, unit: &'static str, description: &'static str) -> Self {
+        Variable::new(name, unit, description, Start::Real(0.0)).causality(Causality::Output, Variability::Continuous)
+    }
+    /// A Real output fixed by initialization (a trim result): variability discrete.
+    pub const fn discrete_output(name: &'static str, unit: &'static str, description: &'static str) -> Self {
+        Variable::new(name, unit, description, Start::Real(0.0)).causality(Causality::Output, Variability::Discrete)
+    }
+
+    pub const fn causality(mut self, causality: Causality, variability: Variability) -> Self {
+        self.causality = causality;
+        self.variability = variability;
+        self
+    }
+    pub const fn range(mut self, min: f64, max: f64) -> Self {
+        self.min = min;
+        self.max = max;
+        self
+    }
+    pub const fn tunable(mut self) -> Self {
+        self.variability = Variability::Tunable;
+        self
+    }
+    pub const fn depends_on(mut self, inputs: &'static [&'static str]) -> Self {
+        self.depends_on = inputs;
+        self
+    }
+
+    /// Whether the variable has a start value in the description (FMI 2.0 `initial`
+    /// exact or approx); outputs are calculated.
+    pub fn has_start(&self) -> bool {
+        matches!(self.causality, Causality::Parameter | Causality::Input)
+            || (self.causality == Causality::Local && self.variability == Variability::Constant)
+    }
+
+    fn initial(&self) -> Option<&'static str> {
+        match self.causality {
+            Causality::Parameter | Causality::Input => None, // the default, exact
+            Causality::Output | Causality::CalculatedParameter | Causality::Local => Some("calculated"),
+        }
+    }
+
+    /// The valid range as text, for messages: "[0.1, 0.6] 1".
+    pub fn range_text(&self) -> String {
+        let bound = |v: f64| if v.is_finite() { format!("{v}") } else if v > 0.0 { "inf".into() } else { "-inf".into() };
+        let unit = if self.unit.is_empty() { String::new() } else { format!(" {}", self.unit) };
+        format!("[{}, {}]{}", bound(self.min), bound(self.max), unit)
+    }
+}
+
+/// A unit of the interface: its exponents of the SI base units and a display unit.
+pub struct Unit {
+    pub name: &'static str,
+    /// (base unit, exponent), e.g. [("m", 1), ("s", -1)].
+    pub base: &'static [(&'static str, i32)],
+    pub factor: f64,
+    pub display: Option<(&'static str, f64)>,
+}
+
+const RAD_TO_DEG: f64 = 180.0 / std::f64::consts::PI;
+
+/// Every unit a variable may use.
+pub const UNITS: &[Unit] = &[
+    Unit { name: "1", base: &[], factor: 1.0, display: None },
+    Unit { name: "%", base: &[], factor: 0.01, display: None },
+    Unit { name: "s", base: &[("s", 1)], factor: 1.0, display: None },
+    Unit { name: "1/s", base: &[("s", -1)], factor: 1.0, display: None },
+    Unit { name: "m", base: &[("m", 1)], factor: 1.0, display: None },
+    Unit { name: "m/s", base: &[("m", 1), ("s", -1)], factor: 1.0, display: Some(("km/h", 3.6)) },
+    Unit { name: "m/s2", base: &[("m", 1), ("s", -2)], factor: 1.0, display: None },
+    Unit { name: "kg", base: &[("kg", 1)], factor: 1.0, display: None },
+    Unit { name: "N", base: &[("kg", 1), ("m", 1), ("s", -2)], factor: 1.0, display: None },
+    Unit { name: "Pa", base: &[("kg", 1), ("m", -1), ("s", -2)], factor: 1.0, display: None },
+    Unit { name: "rad", base: &[("rad", 1)], factor: 1.0, display: Some(("deg", RAD_TO_DEG)) },
+    Unit { name: "rad/s", base: &[("rad", 1), ("s", -1)], factor: 1.0, display: Some(("deg/s", RAD_TO_DEG)) },
+];
+
+pub fn unit(name: &str) -> Option<&'static Unit> {
+    UNITS.iter().find(|u| u.name == name)
+}
+
+/// The log categories every FMU of this project declares.
+pub const LOG_CATEGORIES: &[(&str, &str)] = &[
+    ("logEvents", "Initialization, trim results, resets"),
+    ("logStatusWarning", "Messages with status fmi2Warning"),
+    ("logStatusDiscard", "Messages with status fmi2Discard"),
+    ("logStatusError", "Messages with status fmi2Error: wrong calls, bad values, failed steps"),
+    ("logStatusFatal", "Messages with status fmi2Fatal: internal errors"),
+];
+
+/// What the model says about itself besides its variables.
+pub struct ModelInfo {
+    pub identifier: &'static str,
+    pub description: &'static str,
+    pub variables: &'static [Variable],
+    pub start_time: f64,
+    pub stop_time: f64,
+    pub step_size: f64,
+}
+
+impl ModelInfo {
+    pub fn variable(&self, name: &str) -> Option<(usize, &'static Variable)> {
+        self.variables.iter().enumerate().find(|(_, v)| v.name == name)
+    }
+
+    /// The GUID: a hash of the description itself, so a changed interface gets a new one.
+    pub fn guid(&self) -> String {
+        guid_of(&self.xml_with_guid(""))
+    }
+
+    pub fn model_description_xml(&self) -> String {
+        self.xml_with_guid(&self.guid())
+    }
+
+    fn xml_with_guid(&self, guid: &str) -> String {
+        let mut x = String::new();
+        let _ = self.write_xml(&mut x, guid);
+        x
+    }
+
+    fn write_xml(&self, x: &mut String, guid: &str) -> std::fmt::Result {
+        writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#)?;
+        writeln!(
+            x,
+            r#"<fmiModelDescription fmiVersion="2.0" modelName="{id}" guid="{guid}" description="{d}" version="{v}" generationTool="flightfmu {v}" variableNamingConvention="flat" numberOfEventIndicators="0">"#,
+            id = self.identifier,
+            d = escape(self.description),
+            v = env!("CARGO_PKG_VERSION"),
+        )?;
+        writeln!(
+            x,
+            r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
+            self.identifier
+        )?;
+        self.write_units(x)?;
+        writeln!(x, "  <LogCategories>")?;
+        for (name, description) in LOG_CATEGORIES {
+            writeln!(x, r#"    <Category name="{name}" description="{}"/>"#, escape(description))?;
+        }
+        writeln!(x, "  </LogCategories>")?;
+        writeln!(
+            x,
+            r#"  <DefaultExperiment startTime="{}" stopTime="{}" stepSize="{}"/>"#,
+            self.start_time, self.stop_time, self.step_size
+        )?;
+        writeln!(x, "  <ModelVariables>")?;
+        for (i, v) in self.variables.iter().enumerate() {
+            write_variable(x, i, v)?;
+        }
+        writeln!(x, "  </ModelVariables>")?;
+        self.write_structure(x)?;
+        writeln!(x, "</fmiModelDescription>")
+    }
+
+    fn write_units(&self, x: &mut String) -> std::fmt::Result {
+        writeln!(x, "  <UnitDefinitions>")?;
+        for u in UNITS.iter().filter(|u| self.variables.iter().any(|v| v.unit == u.name)) {
+            writeln!(x, r#"    <Unit name="{}">"#, escape(u.name))?;
+            let exponents: String = u.base.iter().map(|(b, e)| format!(r#" {b}="{e}""#)).collect();
+            let factor = if u.factor != 1.0 { format!(r#" factor="{}""#, u.factor) } else { String::new() };
+            writeln!(x, "      <BaseUnit{exponents}{factor}/>")?;
+            if let Some((name, factor)) = u.display {
+                writeln!(x, r#"      <DisplayUnit name="{}" factor="{factor}"/>"#, escape(name))?;
+            }
+            writeln!(x, "    </Unit>")?;
+        }
+        writeln!(x, "  </UnitDefinitions>")
+    }
+
+    fn write_structure(&self, x: &mut String) -> std::fmt::Result {
+        writeln!(x, "  <ModelStructure>")?;
+        writeln!(x, "    <Outputs>")?;
+        for (i, v) in self.variables.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output) {
+            let deps: Vec<String> = v
+                .depends_on
+                .iter()
+                .map(|name| (self.variable(name).expect("depends_on names an existing input").0 + 1).to_string())
+                .collect();
+            writeln!(x, r#"      <Unknown index="{}" dependencies="{}"/>"#, i + 1, deps.join(" "))?;
+        }
+        writeln!(x, "    </Outputs>")?;
+        writeln!(x, "    <InitialUnknowns>")?;
+        // Outputs and calculated parameters, computed at initialization from the parameters
+        // and the inputs' start values: no dependencies attribute (depends on all knowns).
+        for (i, _) in self.variables.iter().enumerate().filter(|(_, v)| {
+            matches!(v.causality, Causality::Output | Causality::CalculatedParameter)
+        }) {
+            writeln!(x, r#"      <Unknown index="{}"/>"#, i + 1)?;
+        }
+        writeln!(x, "    </InitialUnknowns>")?;
+        writeln!(x, "  </ModelStructure>")
+    }
+}
+
+fn write_variable(x: &mut String, vr: usize, v: &Variable) -> std::fmt::Result {
+    let causality = match v.causality {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+    };
+    let variability = match v.variability {
+        Variability::Constant => "constant",
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    };
+    let initial = v.initial().map(|i| format!(r#" initial="{i}""#)).unwrap_or_default();
+    writeln!(
+        x,
+        r#"    <ScalarVariable name="{}" valueReference="{vr}" description="{}" causality="{causality}" variability="{variability}"{initial}>"#,
+        escape(v.name),
+        escape(v.description)
+    )?;
+    let mut attributes = String::new();
+    if !v.unit.is_empty() {
+        let _ = write!(attributes, r#" unit="{}""#, escape(v.unit));
+        if let Some((display, _)) = unit(v.unit).and_then(|u| u.display) {
+            let _ = write!(attributes, r#" displayUnit="{}""#, escape(display));
+        }
+    }
+    if v.min.is_finite() {
+        let _ = write!(attributes, r#" min="{}""#, v.min);
+    }
+    if v.max.is_finite() {
+        let _ = write!(attributes, r#" max="{}""#, v.max);
+    }
+    if v.has_start() {
+        let start = match v.start {
+            Start::Real(r) => format!("{r}"),
+            Start::Integer(i) => format!("{i}"),
+            Start::Boolean(b) => format!("{b}"),
+            Start::String(s) => escape(s),
+        };
+        let _ = write!(attributes, r#" start="{start}""#);
+    }
+    writeln!(x, "      <{}{attributes}/>", v.start.type_name())?;
+    writeln!(x, "    </ScalarVariable>")
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+/// A GUID in the usual `{8-4-4-4-12}` form from two FNV-1a hashes of the text.
+fn guid_of(text: &str) -> String {
+    let h1 = fnv1a64(text.as_bytes(), 0xcbf2_9ce4_8422_2325);
+    let h2 = fnv1a64(text.as_bytes(), 0x6c62_272e_07bb_0142);
+    let hex = format!("{h1:016x}{h2:016x}");
+    format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32])
+}
+
+pub(crate) fn fnv1a64(bytes: &[u8], seed: u64) -> u64 {
+    bytes.iter().fold(seed, |h, &b| (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3))
+}
+
+/// Declares a model's variables once: an enum whose discriminants are the value references,
+/// and the matching `VARIABLES` table.
+#[macro_export]
+macro_rules! model_variables {
+    ($(#[$meta:meta])* $vis:vis enum $name:ident { $($(#[$vmeta:meta])* $var:ident = $def:expr,)* }) => {
+        $(#[$meta])*
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        #[repr(u32)]
+        $vis enum $name { $($(#[$vmeta])* $var,)* }
+
+        impl $name {
+            /// The variables; the value reference of each is its position here.
+            pub const VARIABLES: &'static [$crate::fmi::Variable] = &[$($def,)*];
+        }
+
+        impl From<$name> for u32 {
+            fn from(v: $name) -> u32 {
+                v as u32
+            }
+        }
+    };
+}

@@ -1,0 +1,9 @@
+//! flightfmu: flight-control simulation blocks as FMI 2.0 Co-Simulation FMUs.
+//!
+//! - [`fmi`]: the one FMI 2.0 layer, generic over [`fmi::Model`].
+//! - [`math`]: integrators, table look-ups, attitude helpers.
+//! - [`models`]: one folder per aircraft or block; physics as pure functions.
+
+pub mod fmi;
+pub mod math;
+pub mod models;

@@ -1,0 +1,226 @@
+//! Attitude: the body-to-NED quaternion, its kinematics, and 3-2-1 Euler angles.
+//!
+//! Convention: `q` rotates body-axis vectors into NED, `v_ned = q * v_body`. Euler angles are
+//! the aerospace 3-2-1 sequence (yaw `psi`, then pitch `theta`, then roll `phi`), so the
+//! body-to-NED rotation is `Rz(psi) * Ry(theta) * Rx(phi)`.
+//!
+//! The quaternion is the state because Euler kinematics are singular at `theta = ±90°`
+//! (a vertical climb must keep flying); Euler angles are outputs.
+
+use std::f64::consts::{FRAC_PI_2, PI};
+
+use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+
+/// 3-2-1 Euler angles, rad.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Euler {
+    pub phi: f64,
+    pub theta: f64,
+    pub psi: f64,
+}
+
+/// Below this, one of the half-angle magnitudes in [`Euler::from_quaternion`] is zero to
+/// rounding: the attitude is vertical (`|theta - ±90°|` < ~3e-12 rad) and roll is set to zero.
+const GIMBAL_LOCK: f64 = 2e-12;
+
+impl Euler {
+    pub const fn new(phi: f64, theta: f64, psi: f64) -> Self {
+        Euler { phi, theta, psi }
+    }
+
+    /// The body-to-NED attitude of these angles.
+    pub fn to_quaternion(&self) -> UnitQuaternion<f64> {
+        let (sf, cf) = (0.5 * self.phi).sin_cos();
+        let (st, ct) = (0.5 * self.theta).sin_cos();
+        let (sp, cp) = (0.5 * self.psi).sin_cos();
+        // q = q_z(psi) * q_y(theta) * q_x(phi), multiplied out.
+        let q = Quaternion::new(
+            cp * ct * cf + sp * st * sf,
+            cp * ct * sf - sp * st * cf,
+            cp * st * cf + sp * ct * sf,
+            sp * ct * cf - cp * st * sf,
+        );
+        UnitQuaternion::new_unchecked(q)
+    }
+
+    /// The angles of a body-to-NED attitude: `phi, psi` in [-π, π], `theta` in [-π/2, π/2].
+    ///
+    /// At `theta = ±90°` only `psi ∓ phi` is defined; there `phi = 0` and `psi` carries it.
+    ///
+    /// No asin: with half angles, `w + y = A cos((psi - phi)/2)`, `z - x = A sin((psi - phi)/2)`,
+    /// `w - y = B cos((psi + phi)/2)`, `z + x = B sin((psi + phi)/2)`, where
+    /// `A = cos(theta/2) + sin(theta/2)` and `B = cos(theta/2) - sin(theta/2)`. Each angle
+    /// comes from an atan2, accurate to rounding even next to the poles (an asin of
+    /// `sin theta` loses half the digits of theta there).
+    pub fn from_quaternion(q: &UnitQuaternion<f64>) -> Self {
+        let (w, x, y, z) = (q.w, q.i, q.j, q.k);
+        let a = (w + y).hypot(z - x);
+        let b = (w - y).hypot(z + x);
+        // tan(theta/2 + π/4) = A / B
+        let theta = 2.0 * a.atan2(b) - FRAC_PI_2;
+        let mut difference = 2.0 * (z - x).atan2(w + y); // psi - phi
+        let mut sum = 2.0 * (z + x).atan2(w - y); // psi + phi
+        if b < GIMBAL_LOCK {
+            sum = difference; // nose up: keep psi - phi, with phi = 0
+        } else if a < GIMBAL_LOCK {
+            difference = sum; // nose down: keep psi + phi, with phi = 0
+        }
+        Euler::new(
+            wrap_pi(0.5 * (sum - difference)),
+            theta,
+            wrap_pi(0.5 * (sum + difference)),
+        )
+    }
+}
+
+/// An angle in (-2π, 2π) brought into [-π, π].
+#[inline]
+fn wrap_pi(angle: f64) -> f64 {
+    if angle > PI {
+        angle - 2.0 * PI
+    } else if angle < -PI {
+        angle + 2.0 * PI
+    } else {
+        angle
+    }
+}
+
+/// Quaternion kinematics `q̇ = ½ q ⊗ (0, ω_body)` for body rates `omega` (P, Q, R), rad/s.
+///
+/// The result is the rate of the four components; it is tangent to the unit sphere, but an
+/// integrator drifts off it and must renormalise.
+#[inline]
+pub fn quaternion_rate(q: &UnitQuaternion<f64>, omega: &Vector3<f64>) -> Quaternion<f64> {
+    let (w, x, y, z) = (q.w, q.i, q.j, q.k);
+    let (p, r_q, r) = (omega.x, omega.y, omega.z);
+    // The Hamilton product q ⊗ (0, p, q, r), halved, written out to skip the zero real part.
+    Quaternion::new(
+        0.5 * (-x * p - y * r_q - z * r),
+        0.5 * (w * p + y * r - z * r_q),
+        0.5 * (w * r_q + z * p - x * r),
+        0.5 * (w * r + x * r_q - y * p),
+    )
+}
+
+/// The Euler-angle rates (φ̇, θ̇, ψ̇) of body rates `omega` (P, Q, R) at attitude `e` (the book's
+/// kinematic equations). Singular at `cos theta = 0` (infinite or NaN there).
+#[inline]
+pub fn euler_rates(e: &Euler, omega: &Vector3<f64>) -> Vector3<f64> {
+    let (sphi, cphi) = e.phi.sin_cos();
+    let (p, q, r) = (omega.x, omega.y, omega.z);
+    let q_sin_r_cos = q * sphi + r * cphi;
+    Vector3::new(
+        p + e.theta.tan() * q_sin_r_cos,
+        q * cphi - r * sphi,
+        q_sin_r_cos / e.theta.cos(),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn angle_diff(a: f64, b: f64) -> f64 {
+        let d = (a - b).rem_euclid(2.0 * PI);
+        d.min(2.0 * PI - d)
+    }
+
+    #[test]
+    fn euler_round_trip_through_the_quaternion() {
+        let angles = [-3.0, -2.0, -1.0, -0.3, 0.0, 0.4, 1.2, 2.5, 3.1];
+        let pitches = [-1.5, -1.0, -0.2, 0.0, 0.3, 1.1, 1.5];
+        for &phi in &angles {
+            for &theta in &pitches {
+                for &psi in &angles {
+                    let e = Euler::new(phi, theta, psi);
+                    let back = Euler::from_quaternion(&e.to_quaternion());
+                    assert!(angle_diff(back.phi, phi) < 1e-12, "{e:?} -> {back:?}");
+                    assert!((back.theta - theta).abs() < 1e-12, "{e:?} -> {back:?}");
+                    assert!(angle_diff(back.psi, psi) < 1e-12, "{e:?} -> {back:?}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn quaternion_matches_nalgebra_roll_pitch_yaw() {
+        let e = Euler::new(-1.0, 1.0, -1.0);
+        let reference = UnitQuaternion::from_euler_angles(e.phi, e.theta, e.psi);
+        assert!(e.to_quaternion().angle_to(&reference) < 1e-15);
+    }
+
+    #[test]
+    fn vertical_attitude_keeps_the_heading_in_psi() {
+        for &theta in &[FRAC_PI_2, -FRAC_PI_2] {
+            for &(phi, psi) in &[(0.0, 0.7), (0.3, 1.0), (-0.5, -2.0)] {
+                let q = Euler::new(phi, theta, psi).to_quaternion();
+                let e = Euler::from_quaternion(&q);
+                assert!((e.theta - theta).abs() < 1e-15, "{e:?}");
+                assert_eq!(e.phi, 0.0);
+                // the reconstructed angles give the same rotation
+                assert!(e.to_quaternion().angle_to(&q) < 1e-12, "{e:?}");
+            }
+        }
+        // just past the pole (rounding), the asin argument is clamped, not NaN
+        let q = UnitQuaternion::new_normalize(Quaternion::new(
+            0.7071067811865476,
+            0.0,
+            0.7071067811865476,
+            0.0,
+        ));
+        assert!(Euler::from_quaternion(&q).theta.is_finite());
+    }
+
+    #[test]
+    fn rotation_matches_the_book_navigation_equations() {
+        let e = Euler::new(-1.0, 1.0, -1.0);
+        let (u, v, w) = (430.0, -99.0, 235.0);
+        let (sph, cph) = e.phi.sin_cos();
+        let (sth, cth) = e.theta.sin_cos();
+        let (sps, cps) = e.psi.sin_cos();
+        let pn_dot =
+            u * cth * cps + v * (sph * sth * cps - cph * sps) + w * (cph * sth * cps + sph * sps);
+        let pe_dot =
+            u * cth * sps + v * (sph * sth * sps + cph * cps) + w * (cph * sth * sps - sph * cps);
+        let h_dot = u * sth - v * sph * cth - w * cph * cth;
+        let ned = e.to_quaternion() * Vector3::new(u, v, w);
+        assert!((ned.x - pn_dot).abs() < 1e-10);
+        assert!((ned.y - pe_dot).abs() < 1e-10);
+        assert!((-ned.z - h_dot).abs() < 1e-10);
+    }
+
+    #[test]
+    fn euler_rates_match_the_derivative_of_angles_under_quaternion_kinematics() {
+        let omega = Vector3::new(0.7, -0.8, 0.9);
+        for e in [
+            Euler::new(-1.0, 1.0, -1.0),
+            Euler::new(0.2, -0.4, 2.0),
+            Euler::new(2.5, 1.3, 0.1),
+        ] {
+            let q = e.to_quaternion();
+            let q_dot = quaternion_rate(&q, &omega);
+            let h = 1e-6;
+            let at = |t: f64| {
+                Euler::from_quaternion(&UnitQuaternion::new_normalize(q.into_inner() + q_dot * t))
+            };
+            let (ahead, behind) = (at(h), at(-h));
+            let numeric = Vector3::new(
+                (ahead.phi - behind.phi) / (2.0 * h),
+                (ahead.theta - behind.theta) / (2.0 * h),
+                (ahead.psi - behind.psi) / (2.0 * h),
+            );
+            let formula = euler_rates(&e, &omega);
+            assert!((numeric - formula).amax() < 1e-6, "{numeric} vs {formula}");
+        }
+    }
+
+    #[test]
+    fn quaternion_rate_is_half_q_times_omega() {
+        let q = Euler::new(0.3, -0.2, 1.1).to_quaternion();
+        let omega = Vector3::new(0.1, -0.5, 0.25);
+        let expected = q.into_inner() * Quaternion::from_imag(omega) * 0.5;
+        assert!((quaternion_rate(&q, &omega).coords - expected.coords).amax() < 1e-16);
+        // tangent to the unit sphere: q · q̇ = 0
+        assert!(q.coords.dot(&quaternion_rate(&q, &omega).coords).abs() < 1e-16);
+    }
+}

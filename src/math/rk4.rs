@@ -1,0 +1,66 @@
+//! The classical fourth-order Runge-Kutta step, for any state that can be advanced along a
+//! derivative. Kept apart from every model: a model supplies a pure derivative function.
+
+use std::ops::{Add, Mul};
+
+/// A state of an ordinary differential equation.
+pub trait OdeState: Sized {
+    type Derivative: Copy + Add<Output = Self::Derivative> + Mul<f64, Output = Self::Derivative>;
+    /// `self + h · derivative`.
+    fn advanced(&self, derivative: &Self::Derivative, h: f64) -> Self;
+}
+
+/// One RK4 step of size `h` of `ẋ = f(x)`.
+#[inline]
+pub fn rk4_step<S: OdeState>(x: &S, h: f64, f: impl Fn(&S) -> S::Derivative) -> S {
+    let k1 = f(x);
+    let k2 = f(&x.advanced(&k1, 0.5 * h));
+    let k3 = f(&x.advanced(&k2, 0.5 * h));
+    let k4 = f(&x.advanced(&k3, h));
+    x.advanced(&((k1 + (k2 + k3) * 2.0 + k4) * (1.0 / 6.0)), h)
+}
+
+/// Splits a communication step into `n` equal solver steps no longer than `max_step`, so
+/// that the step ends exactly at the communication point.
+pub fn substeps(step: f64, max_step: f64) -> (usize, f64) {
+    let n = ((step / max_step) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
+    (n, step / n as f64)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[derive(Clone, Copy)]
+    struct Scalar(f64);
+    impl OdeState for Scalar {
+        type Derivative = f64;
+        fn advanced(&self, d: &f64, h: f64) -> Self {
+            Scalar(self.0 + d * h)
+        }
+    }
+
+    #[test]
+    fn exponential_decay_is_fourth_order() {
+        let error = |h: f64| {
+            let n = (1.0 / h).round() as usize;
+            let mut x = Scalar(1.0);
+            for _ in 0..n {
+                x = rk4_step(&x, h, |x| -x.0);
+            }
+            (x.0 - (-1.0f64).exp()).abs()
+        };
+        let ratio = error(0.1) / error(0.05);
+        assert!((ratio - 16.0).abs() < 1.0, "error ratio {ratio}, expected 16 for 4th order");
+    }
+
+    #[test]
+    fn substeps_end_exactly_on_the_communication_point() {
+        assert_eq!(substeps(0.01, 0.01), (1, 0.01));
+        assert_eq!(substeps(0.1, 0.01).0, 10);
+        let (n, h) = substeps(0.025, 0.01);
+        assert_eq!(n, 3);
+        assert!((h * n as f64 - 0.025).abs() < 1e-15);
+        assert_eq!(substeps(0.001, 0.01), (1, 0.001));
+    }
+}

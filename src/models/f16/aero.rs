@@ -1,0 +1,252 @@
+//! Aerodynamic coefficients of the F-16 (the book's CX..CN, DAMP and the c.g. terms of F16).
+//!
+//! Inputs are SI (rad, rad/s, m/s); the tables take degrees, converted here with the book's
+//! `rtod`. All six coefficients are body-axis: CX, CY, CZ forces, Cl, Cm, Cn moments about
+//! the actual c.g.
+
+use nalgebra::Vector3;
+
+use super::data::{
+    ABS_BETA_DEG, AILERON_NORM_DEG, ALPHA_DEG, BETA_DEG, CL, CLP, CLR, CM, CMQ, CN, CNP, CNR, CX,
+    CXQ, CYP, CYR, CZQ, CZ_ALPHA, CZ_BETA_SCALE_DEG, DLDA, DLDR, DNDA, DNDR, ELEVATOR_DEG,
+    RTOD, RUDDER_NORM_DEG,
+};
+use super::dynamics::{Airframe, Controls};
+use crate::math::table::Segment;
+
+/// Body-axis force (CX, CY, CZ) and moment (Cl, Cm, Cn) coefficients.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Coefficients {
+    pub cx: f64,
+    pub cy: f64,
+    pub cz: f64,
+    pub cl: f64,
+    pub cm: f64,
+    pub cn: f64,
+}
+
+/// The flow and control inputs of the tables, in the tables' units (degrees) and located on
+/// their axes once: every table shares the alpha axis.
+struct TableInputs {
+    alpha: Segment,
+    elevator: Segment,
+    abs_beta: Segment,
+    beta: Segment,
+    beta_deg: f64,
+    elevator_deg: f64,
+    /// `ail_deg / 20`
+    dail: f64,
+    /// `rdr_deg / 30`
+    drdr: f64,
+}
+
+impl TableInputs {
+    #[inline]
+    fn new(alpha: f64, beta: f64, controls: &Controls) -> Self {
+        // Radians to the tables' degrees, with the book's rtod.
+        let alpha_deg = alpha * RTOD;
+        let beta_deg = beta * RTOD;
+        let elevator_deg = controls.elevator * RTOD;
+        TableInputs {
+            alpha: ALPHA_DEG.locate(alpha_deg),
+            elevator: ELEVATOR_DEG.locate(elevator_deg),
+            abs_beta: ABS_BETA_DEG.locate(beta_deg.abs()),
+            beta: BETA_DEG.locate(beta_deg),
+            beta_deg,
+            elevator_deg,
+            dail: controls.aileron * RTOD / AILERON_NORM_DEG,
+            drdr: controls.rudder * RTOD / RUDDER_NORM_DEG,
+        }
+    }
+}
+
+/// The coefficients at angle of attack `alpha`, sideslip `beta` (rad), control deflections
+/// `controls` (rad; the throttle is not used), body rates `omega` (P, Q, R, rad/s) and airspeed
+/// `vt` (m/s), about the airframe's c.g. `af.xcg`.
+///
+/// The rate damping divides by `vt`: at `vt = 0` the result is NaN or infinite.
+#[inline]
+pub fn coefficients(
+    alpha: f64,
+    beta: f64,
+    controls: &Controls,
+    omega: &Vector3<f64>,
+    vt: f64,
+    af: &Airframe,
+) -> Coefficients {
+    let inputs = TableInputs::new(alpha, beta, controls);
+    let mut c = static_coefficients(&inputs);
+    add_rate_damping(&mut c, inputs.alpha, omega, vt, af);
+    shift_to_cg(&mut c, af);
+    c
+}
+
+/// The tabulated coefficients at the reference c.g., without rate damping.
+#[inline]
+fn static_coefficients(t: &TableInputs) -> Coefficients {
+    let a = t.alpha;
+    // CL and CN are odd in beta: tabulated on |beta|, signed here (Fortran SIGN(1., 0.) = +1).
+    let beta_sign = if t.beta_deg < 0.0 { -1.0 } else { 1.0 };
+    Coefficients {
+        cx: CX.at(t.elevator, a),
+        // The aileron is normalised by 20°, not its 21.5° limit.
+        cy: -0.02 * t.beta_deg + 0.021 * t.dail + 0.086 * t.drdr,
+        cz: CZ_ALPHA.at(a) * (1.0 - (t.beta_deg / CZ_BETA_SCALE_DEG).powi(2))
+            - 0.19 * (t.elevator_deg / 25.0),
+        cl: beta_sign * CL.at(t.abs_beta, a)
+            + DLDA.at(t.beta, a) * t.dail
+            + DLDR.at(t.beta, a) * t.drdr,
+        cm: CM.at(t.elevator, a),
+        cn: beta_sign * CN.at(t.abs_beta, a)
+            + DNDA.at(t.beta, a) * t.dail
+            + DNDR.at(t.beta, a) * t.drdr,
+    }
+}
+
+/// Adds the rate damping: pitch rate scaled by cbar/2vt, roll and yaw rates by b/2vt.
+#[inline]
+fn add_rate_damping(c: &mut Coefficients, alpha: Segment, omega: &Vector3<f64>, vt: f64, af: &Airframe) {
+    let (p, q, r) = (omega.x, omega.y, omega.z);
+    let half_over_vt = 0.5 / vt;
+    let q_hat = af.cbar * q * half_over_vt;
+    let b2v = af.b * half_over_vt;
+    c.cx += q_hat * CXQ.at(alpha);
+    c.cy += b2v * (CYR.at(alpha) * r + CYP.at(alpha) * p);
+    c.cz += q_hat * CZQ.at(alpha);
+    c.cl += b2v * (CLR.at(alpha) * r + CLP.at(alpha) * p);
+    c.cm += q_hat * CMQ.at(alpha);
+    c.cn += b2v * (CNR.at(alpha) * r + CNP.at(alpha) * p);
+}
+
+/// Moves the moment reference from the data's c.g. (xcgr) to the actual one (xcg), using the
+/// force coefficients including damping, as the book does.
+#[inline]
+fn shift_to_cg(c: &mut Coefficients, af: &Airframe) {
+    let arm = af.xcgr - af.xcg; // fraction of cbar, positive when the c.g. is forward
+    c.cm += c.cz * arm;
+    c.cn -= c.cy * arm * af.cbar / af.b;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::models::f16::data;
+
+    fn deg(x: f64) -> f64 {
+        x / RTOD
+    }
+
+    fn controls(el: f64, ail: f64, rdr: f64) -> Controls {
+        Controls {
+            throttle: 0.0,
+            elevator: deg(el),
+            aileron: deg(ail),
+            rudder: deg(rdr),
+        }
+    }
+
+    #[test]
+    fn every_table_shares_the_alpha_axis_located_once() {
+        let twos = [
+            &data::CX.cols(),
+            &data::CM.cols(),
+            &data::CL.cols(),
+            &data::CN.cols(),
+            &data::DLDA.cols(),
+            &data::DLDR.cols(),
+            &data::DNDA.cols(),
+            &data::DNDR.cols(),
+        ];
+        for axis in twos {
+            assert_eq!(**axis, ALPHA_DEG);
+        }
+        for t in [&CZ_ALPHA, &CXQ, &CYR, &CYP, &CZQ, &CLR, &CLP, &CMQ, &CNR, &CNP] {
+            assert_eq!(*t.axis(), ALPHA_DEG);
+        }
+        assert_eq!(*data::CX.rows(), ELEVATOR_DEG);
+        assert_eq!(*data::CM.rows(), ELEVATOR_DEG);
+        assert_eq!(*data::CL.rows(), ABS_BETA_DEG);
+        assert_eq!(*data::CN.rows(), ABS_BETA_DEG);
+        for t in [&data::DLDA, &data::DLDR, &data::DNDA, &data::DNDR] {
+            assert_eq!(*t.rows(), BETA_DEG);
+        }
+    }
+
+    #[test]
+    fn static_coefficients_at_a_grid_point_read_the_tables() {
+        let af = Airframe::new(data::XCGR);
+        // alpha 10°, beta 0: no sideslip terms; no rates: no damping; xcg = xcgr: no shift.
+        let c = coefficients(deg(10.0), 0.0, &controls(-12.0, 0.0, 0.0), &Vector3::zeros(), 150.0, &af);
+        assert!((c.cx - 0.016).abs() < 1e-12);
+        assert!((c.cz - (-0.731 + 0.19 * 12.0 / 25.0)).abs() < 1e-12);
+        assert!((c.cm - 0.110).abs() < 1e-12);
+        assert!(c.cy.abs() < 1e-15 && c.cl.abs() < 1e-15 && c.cn.abs() < 1e-15);
+    }
+
+    #[test]
+    fn side_force_normalises_the_aileron_by_twenty_degrees() {
+        let af = Airframe::new(data::XCGR);
+        let c = coefficients(0.0, deg(-4.0), &controls(0.0, 10.0, 15.0), &Vector3::zeros(), 150.0, &af);
+        assert!((c.cy - (0.08 + 0.021 * 0.5 + 0.086 * 0.5)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn roll_and_yaw_tables_are_odd_in_beta_but_control_terms_use_signed_beta() {
+        let af = Airframe::new(data::XCGR);
+        let (alpha, b) = (deg(15.0), 10.0);
+        let at = |beta: f64, ail: f64| coefficients(alpha, deg(beta), &controls(0.0, ail, 0.0), &Vector3::zeros(), 150.0, &af);
+        assert!((at(b, 0.0).cl - -0.034).abs() < 1e-12);
+        assert!((at(-b, 0.0).cl - 0.034).abs() < 1e-12);
+        assert!((at(b, 0.0).cn - 0.039).abs() < 1e-12);
+        assert!((at(-b, 0.0).cn - -0.039).abs() < 1e-12);
+        // aileron 20° -> dail 1: DLDA at beta +10 is -0.042, at -10 it is -0.049
+        assert!((at(b, 20.0).cl - at(b, 0.0).cl - -0.042).abs() < 1e-12);
+        assert!((at(-b, 20.0).cl - at(-b, 0.0).cl - -0.049).abs() < 1e-12);
+    }
+
+    #[test]
+    fn cz_beta_term_uses_fifty_seven_point_three() {
+        let af = Airframe::new(data::XCGR);
+        let beta_deg: f64 = 20.0;
+        let c = coefficients(deg(5.0), deg(beta_deg), &controls(0.0, 0.0, 0.0), &Vector3::zeros(), 150.0, &af);
+        let expected = -0.416 * (1.0 - (beta_deg / 57.3).powi(2));
+        assert!((c.cz - expected).abs() < 1e-12);
+    }
+
+    #[test]
+    fn rate_damping_scales_by_half_chord_and_half_span_over_vt() {
+        let af = Airframe::new(data::XCGR);
+        let (vt, p, q, r) = (150.0, 0.3, -0.2, 0.1);
+        let u = controls(0.0, 0.0, 0.0);
+        let still = coefficients(deg(20.0), 0.0, &u, &Vector3::zeros(), vt, &af);
+        let moving = coefficients(deg(20.0), 0.0, &u, &Vector3::new(p, q, r), vt, &af);
+        let q_hat = af.cbar * q / (2.0 * vt);
+        let (p_hat, r_hat) = (af.b * p / (2.0 * vt), af.b * r / (2.0 * vt));
+        // alpha 20°: CXq 2.76, CYr 0.819, CYp 0.344, CZq -27.7, Clr 0.319, Clp -0.329,
+        // Cmq -5.69, Cnr -0.550, Cnp 0.050 (r before p in the book's table)
+        let d = |a: f64, b: f64| (a - b).abs() < 1e-12;
+        assert!(d(moving.cx - still.cx, q_hat * 2.76));
+        assert!(d(moving.cy - still.cy, r_hat * 0.819 + p_hat * 0.344));
+        assert!(d(moving.cz - still.cz, q_hat * -27.7));
+        assert!(d(moving.cl - still.cl, r_hat * 0.319 + p_hat * -0.329));
+        assert!(d(moving.cm - still.cm, q_hat * -5.69));
+        assert!(d(moving.cn - still.cn, r_hat * -0.550 + p_hat * 0.050));
+    }
+
+    #[test]
+    fn cg_shift_uses_the_totals_after_damping() {
+        let omega = Vector3::new(0.3, -0.2, 0.1);
+        let u = controls(3.0, -5.0, 7.0);
+        let (alpha, beta, vt) = (deg(8.0), deg(-6.0), 150.0);
+        let reference = coefficients(alpha, beta, &u, &omega, vt, &Airframe::new(data::XCGR));
+        let af = Airframe::new(0.40);
+        let shifted = coefficients(alpha, beta, &u, &omega, vt, &af);
+        let arm = data::XCGR - 0.40;
+        assert!((shifted.cm - (reference.cm + reference.cz * arm)).abs() < 1e-14);
+        assert!((shifted.cn - (reference.cn - reference.cy * arm * af.cbar / af.b)).abs() < 1e-14);
+        assert_eq!(
+            (shifted.cx, shifted.cy, shifted.cz, shifted.cl),
+            (reference.cx, reference.cy, reference.cz, reference.cl)
+        );
+    }
+}

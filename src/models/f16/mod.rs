@@ -1,0 +1,17 @@
+//! The Stevens & Lewis F-16 (Aircraft Control and Simulation, Appendix A; aerodynamic data
+//! from NASA TP-1538).
+//!
+//! Physics as pure functions, in SI: [`data`] (the book's tables and constants, in its units),
+//! [`atmosphere`], [`engine`], [`aero`], [`dynamics`] (the rigid body, quaternion attitude,
+//! constant wind) and [`trim`] (steady flight at initialization).
+
+pub mod aero;
+pub mod atmosphere;
+pub mod data;
+pub mod dynamics;
+pub mod engine;
+pub mod trim;
+pub mod fmu;
+pub mod servo;
+
+pub use fmu::F16;

@@ -1,0 +1,2 @@
+//! The models, one folder each.
+pub mod f16;

@@ -1,0 +1,300 @@
+//! A small FMI 2.0 importer for the tests: unpacks a `.fmu` from `dist/`, loads its binary
+//! and calls it through the C API exactly as a tool would.
+#![allow(dead_code)]
+
+use std::ffi::{c_char, c_void, CStr, CString};
+use std::io::Read;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+use flightfmu::fmi::ffi::*;
+
+type Instantiate = unsafe extern "C" fn(fmi2String, fmi2Type, fmi2String, fmi2String, *const fmi2CallbackFunctions, fmi2Boolean, fmi2Boolean) -> fmi2Component;
+type Status0 = unsafe extern "C" fn(fmi2Component) -> fmi2Status;
+type Setup = unsafe extern "C" fn(fmi2Component, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean, fmi2Real) -> fmi2Status;
+type GetReal = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Real) -> fmi2Status;
+type SetReal = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Real) -> fmi2Status;
+type GetInt = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Integer) -> fmi2Status;
+type SetInt = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Integer) -> fmi2Status;
+type DoStep = unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status;
+type GetState = unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status;
+type SetState = unsafe extern "C" fn(fmi2Component, fmi2FMUstate) -> fmi2Status;
+type StateSize = unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut usize) -> fmi2Status;
+type Serialize = unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut fmi2Byte, usize) -> fmi2Status;
+type Deserialize = unsafe extern "C" fn(fmi2Component, *const fmi2Byte, usize, *mut fmi2FMUstate) -> fmi2Status;
+type RealStatus = unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Real) -> fmi2Status;
+type Free = unsafe extern "C" fn(fmi2Component);
+
+/// An unpacked FMU with its binary loaded.
+pub struct Fmu {
+    _library: libloading::Library,
+    pub dir: PathBuf,
+    pub guid: String,
+    pub binary: PathBuf,
+    variables: Vec<(String, u32)>,
+    instantiate: Instantiate,
+    free: Free,
+    setup: Setup,
+    enter_init: Status0,
+    exit_init: Status0,
+    terminate: Status0,
+    reset: Status0,
+    get_real: GetReal,
+    set_real: SetReal,
+    get_integer: GetInt,
+    set_integer: SetInt,
+    set_boolean: SetInt,
+    do_step: DoStep,
+    get_state: GetState,
+    set_state: SetState,
+    free_state: GetState,
+    state_size: StateSize,
+    serialize: Serialize,
+    deserialize: Deserialize,
+    real_status: RealStatus,
+}
+
+pub fn dist_fmu(identifier: &str) -> PathBuf {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("dist").join(format!("{identifier}.fmu"));
+    assert!(path.exists(), "{} is missing: run `cargo xtask dist` (or `cargo xtask test`) first", path.display());
+    path
+}
+
+fn attribute<'a>(element: &'a str, name: &str) -> Option<&'a str> {
+    let key = format!(" {name}=\"");
+    let start = element.find(&key)? + key.len();
+    Some(&element[start..start + element[start..].find('"')?])
+}
+
+impl Fmu {
+    /// Unpacks `dist/<identifier>.fmu` into a directory of its own and loads it.
+    pub fn load(identifier: &str, unpack_as: &str) -> Fmu {
+        let archive = std::fs::File::open(dist_fmu(identifier)).unwrap();
+        let mut zip = zip::ZipArchive::new(archive).unwrap();
+        let dir = std::env::temp_dir().join(format!("flightfmu-test-{}-{unpack_as}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        for i in 0..zip.len() {
+            let mut entry = zip.by_index(i).unwrap();
+            let path = dir.join(entry.name());
+            std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+            let mut bytes = Vec::new();
+            entry.read_to_end(&mut bytes).unwrap();
+            std::fs::write(&path, bytes).unwrap();
+        }
+        let xml = std::fs::read_to_string(dir.join("modelDescription.xml")).unwrap();
+        let guid = attribute(&xml, "guid").unwrap().to_string();
+        let variables = xml
+            .split("<ScalarVariable")
+            .skip(1)
+            .map(|e| (attribute(e, "name").unwrap().to_string(), attribute(e, "valueReference").unwrap().parse().unwrap()))
+            .collect();
+        let binary = dir.join(format!("binaries/linux64/{identifier}.so"));
+        unsafe {
+            let library = libloading::Library::new(&binary).unwrap();
+            macro_rules! sym {
+                ($name:literal) => {
+                    *library.get($name).unwrap()
+                };
+            }
+            Fmu {
+                instantiate: sym!(b"fmi2Instantiate"),
+                free: sym!(b"fmi2FreeInstance"),
+                setup: sym!(b"fmi2SetupExperiment"),
+                enter_init: sym!(b"fmi2EnterInitializationMode"),
+                exit_init: sym!(b"fmi2ExitInitializationMode"),
+                terminate: sym!(b"fmi2Terminate"),
+                reset: sym!(b"fmi2Reset"),
+                get_real: sym!(b"fmi2GetReal"),
+                set_real: sym!(b"fmi2SetReal"),
+                get_integer: sym!(b"fmi2GetInteger"),
+                set_integer: sym!(b"fmi2SetInteger"),
+                set_boolean: sym!(b"fmi2SetBoolean"),
+                do_step: sym!(b"fmi2DoStep"),
+                get_state: sym!(b"fmi2GetFMUstate"),
+                set_state: sym!(b"fmi2SetFMUstate"),
+                free_state: sym!(b"fmi2FreeFMUstate"),
+                state_size: sym!(b"fmi2SerializedFMUstateSize"),
+                serialize: sym!(b"fmi2SerializeFMUstate"),
+                deserialize: sym!(b"fmi2DeSerializeFMUstate"),
+                real_status: sym!(b"fmi2GetRealStatus"),
+                _library: library,
+                dir,
+                guid,
+                binary,
+                variables,
+            }
+        }
+    }
+
+    pub fn vr(&self, name: &str) -> u32 {
+        self.variables.iter().find(|(n, _)| n == name).unwrap_or_else(|| panic!("no variable {name}")).1
+    }
+
+    pub fn instantiate(&self, name: &str) -> Instance<'_> {
+        self.instantiate_with(name, fmi2CoSimulation, &self.guid).expect("fmi2Instantiate returned NULL")
+    }
+
+    /// Instantiates with the given type and GUID; `Err` holds the logged messages.
+    pub fn instantiate_with(&self, name: &str, fmu_type: fmi2Type, guid: &str) -> Result<Instance<'_>, Vec<String>> {
+        let messages = Box::new(Mutex::new(Vec::new()));
+        let callbacks = Box::new(fmi2CallbackFunctions {
+            logger: Some(unsafe { std::mem::transmute::<Logger6, VariadicLogger>(logger) }),
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: &*messages as *const Mutex<Vec<String>> as *mut c_void,
+        });
+        let (name, guid, resources) = (CString::new(name).unwrap(), CString::new(guid).unwrap(), CString::new("file:///tmp").unwrap());
+        let c = unsafe { (self.instantiate)(name.as_ptr(), fmu_type, guid.as_ptr(), resources.as_ptr(), &*callbacks, 0, 0) };
+        if c.is_null() {
+            return Err(messages.into_inner().unwrap());
+        }
+        Ok(Instance { fmu: self, c, messages, _callbacks: callbacks, time: 0.0 })
+    }
+}
+
+type VariadicLogger = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...);
+type Logger6 = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, *const c_char);
+
+/// The FMU always logs with the format "%s" and the message as its one argument, so a
+/// function taking that argument as a sixth parameter receives it (x86-64 System V passes
+/// variadic and fixed integer arguments alike).
+unsafe extern "C" fn logger(env: fmi2ComponentEnvironment, _name: fmi2String, status: fmi2Status, category: fmi2String, format: fmi2String, arg: *const c_char) {
+    let messages = &*(env as *const Mutex<Vec<String>>);
+    let format = CStr::from_ptr(format).to_string_lossy();
+    assert_eq!(format, "%s", "messages must be passed as data, not as the format");
+    let text = CStr::from_ptr(arg).to_string_lossy();
+    let category = CStr::from_ptr(category).to_string_lossy();
+    messages.lock().unwrap().push(format!("[{status}] {category}: {text}"));
+}
+
+pub struct Instance<'a> {
+    fmu: &'a Fmu,
+    pub c: fmi2Component,
+    messages: Box<Mutex<Vec<String>>>,
+    _callbacks: Box<fmi2CallbackFunctions>,
+    pub time: f64,
+}
+
+impl Drop for Instance<'_> {
+    fn drop(&mut self) {
+        unsafe { (self.fmu.free)(self.c) }
+    }
+}
+
+impl<'a> Instance<'a> {
+    pub fn messages(&self) -> Vec<String> {
+        self.messages.lock().unwrap().clone()
+    }
+    pub fn last_message(&self) -> String {
+        self.messages().last().cloned().unwrap_or_default()
+    }
+    pub fn setup(&mut self, start: f64) -> fmi2Status {
+        self.time = start;
+        unsafe { (self.fmu.setup)(self.c, 0, 0.0, start, 0, 0.0) }
+    }
+    pub fn enter_init(&self) -> fmi2Status {
+        unsafe { (self.fmu.enter_init)(self.c) }
+    }
+    pub fn exit_init(&self) -> fmi2Status {
+        unsafe { (self.fmu.exit_init)(self.c) }
+    }
+    pub fn terminate(&self) -> fmi2Status {
+        unsafe { (self.fmu.terminate)(self.c) }
+    }
+    pub fn reset(&mut self) -> fmi2Status {
+        self.time = 0.0;
+        unsafe { (self.fmu.reset)(self.c) }
+    }
+    /// Setup, initialization with `parameters` set in initialization mode.
+    pub fn initialize(&mut self, parameters: &[(&str, f64)], integers: &[(&str, i32)]) {
+        assert_eq!(self.setup(0.0), fmi2OK);
+        assert_eq!(self.enter_init(), fmi2OK);
+        for (name, value) in parameters {
+            assert_eq!(self.set_real(name, *value), fmi2OK, "{name}: {}", self.last_message());
+        }
+        for (name, value) in integers {
+            assert_eq!(self.set_integer(name, *value), fmi2OK, "{name}: {}", self.last_message());
+        }
+        assert_eq!(self.exit_init(), fmi2OK, "{:?}", self.messages());
+    }
+    pub fn get_real_status(&self, vr: u32) -> (fmi2Status, f64) {
+        let mut v = f64::NAN;
+        let status = unsafe { (self.fmu.get_real)(self.c, &vr, 1, &mut v) };
+        (status, v)
+    }
+    pub fn get(&self, name: &str) -> f64 {
+        let (status, v) = self.get_real_status(self.fmu.vr(name));
+        assert_eq!(status, fmi2OK, "get {name}: {}", self.last_message());
+        v
+    }
+    pub fn get_many(&self, vrs: &[u32]) -> Vec<f64> {
+        let mut out = vec![0.0; vrs.len()];
+        assert_eq!(unsafe { (self.fmu.get_real)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) }, fmi2OK);
+        out
+    }
+    pub fn set_real(&self, name: &str, value: f64) -> fmi2Status {
+        self.set_real_vr(self.fmu.vr(name), value)
+    }
+    pub fn set_real_vr(&self, vr: u32, value: f64) -> fmi2Status {
+        unsafe { (self.fmu.set_real)(self.c, &vr, 1, &value) }
+    }
+    pub fn set_integer(&self, name: &str, value: i32) -> fmi2Status {
+        let vr = self.fmu.vr(name);
+        unsafe { (self.fmu.set_integer)(self.c, &vr, 1, &value) }
+    }
+    pub fn set_boolean(&self, name: &str, value: bool) -> fmi2Status {
+        let vr = self.fmu.vr(name);
+        let v = value as fmi2Boolean;
+        unsafe { (self.fmu.set_boolean)(self.c, &vr, 1, &v) }
+    }
+    pub fn get_integer(&self, name: &str) -> (fmi2Status, i32) {
+        let vr = self.fmu.vr(name);
+        let mut v = -1;
+        let status = unsafe { (self.fmu.get_integer)(self.c, &vr, 1, &mut v) };
+        (status, v)
+    }
+    pub fn raw_get_real(&self, vr: *const u32, n: usize, value: *mut f64) -> fmi2Status {
+        unsafe { (self.fmu.get_real)(self.c, vr, n, value) }
+    }
+    pub fn do_step_at(&self, t: f64, h: f64) -> fmi2Status {
+        unsafe { (self.fmu.do_step)(self.c, t, h, 1) }
+    }
+    /// One step from the current time; panics unless fmi2OK.
+    pub fn step(&mut self, h: f64) {
+        let status = self.do_step_at(self.time, h);
+        assert_eq!(status, fmi2OK, "fmi2DoStep at {}: {}", self.time, self.last_message());
+        self.time += h;
+    }
+    pub fn last_successful_time(&self) -> f64 {
+        let mut t = f64::NAN;
+        assert_eq!(unsafe { (self.fmu.real_status)(self.c, fmi2LastSuccessfulTime, &mut t) }, fmi2OK);
+        t
+    }
+    pub fn get_state(&self) -> fmi2FMUstate {
+        let mut s: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(unsafe { (self.fmu.get_state)(self.c, &mut s) }, fmi2OK);
+        s
+    }
+    pub fn set_state(&self, s: fmi2FMUstate) -> fmi2Status {
+        unsafe { (self.fmu.set_state)(self.c, s) }
+    }
+    pub fn free_state(&self, mut s: fmi2FMUstate) {
+        assert_eq!(unsafe { (self.fmu.free_state)(self.c, &mut s) }, fmi2OK);
+        assert!(s.is_null());
+    }
+    pub fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
+        let mut size = 0usize;
+        assert_eq!(unsafe { (self.fmu.state_size)(self.c, s, &mut size) }, fmi2OK);
+        let mut bytes = vec![0u8; size];
+        assert_eq!(unsafe { (self.fmu.serialize)(self.c, s, bytes.as_mut_ptr() as *mut fmi2Byte, size) }, fmi2OK);
+        bytes
+    }
+    pub fn deserialize(&self, bytes: &[u8]) -> Result<fmi2FMUstate, fmi2Status> {
+        let mut s: fmi2FMUstate = std::ptr::null_mut();
+        match unsafe { (self.fmu.deserialize)(self.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s) } {
+            fmi2OK => Ok(s),
+            status => Err(status),
+        }
+    }
+}

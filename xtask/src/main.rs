@@ -1,0 +1,67 @@
+//! The project's commands: `cargo xtask dist | demo | test | bench`.
+//!
+//! - `dist`: builds every FMU (release) and writes `dist/<ModelIdentifier>.fmu`.
+//! - `demo`: sets up the Python environment (`.venv` with fmpy), builds `dist/`, runs the
+//!   scenarios with fmpy and writes results and figures under `out/`.
+//! - `test`: everything CI checks: Rust tests (physics, FMI layer, the built FMUs through a
+//!   Rust importer) and the Python tests (fmpy validate and simulate, libcosimpy).
+//! - `bench`: the benchmarks, printing time per RK4 step and per fmi2DoStep.
+
+mod package;
+mod python;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode};
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let root = project_root();
+    let result = match args.first().map(String::as_str) {
+        Some("dist") => package::dist(&root).map(|_| ()),
+        Some("demo") => demo(&root),
+        Some("test") => test(&root),
+        Some("bench") => run(Command::new(cargo()).current_dir(&root).args(["bench", "--bench", "f16"])),
+        _ => {
+            eprintln!("usage: cargo xtask <dist | demo | test | bench>");
+            return ExitCode::from(2);
+        }
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("xtask: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn demo(root: &Path) -> Result<(), String> {
+    let python = python::environment(root)?;
+    let fmus = package::dist(root)?;
+    println!("built {}", fmus.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", "));
+    run(Command::new(&python).current_dir(root).args(["python/demo_f16.py", "--dist", "dist", "--out", "out"]))
+}
+
+fn test(root: &Path) -> Result<(), String> {
+    let python = python::environment(root)?;
+    package::dist(root)?;
+    run(Command::new(cargo()).current_dir(root).args(["test", "--workspace", "--release"]))?;
+    run(Command::new(&python).current_dir(root).args(["-m", "pytest", "-q", "python/tests"]))
+}
+
+pub fn run(command: &mut Command) -> Result<(), String> {
+    let status = command.status().map_err(|e| format!("cannot run {command:?}: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("{command:?} failed ({status})"))
+    }
+}
+
+pub fn cargo() -> String {
+    std::env::var("CARGO").unwrap_or_else(|_| "cargo".into())
+}
+
+fn project_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask lives in the project root").to_path_buf()
+}
