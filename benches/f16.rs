@@ -13,7 +13,12 @@ fn trimmed() -> (F16, Values) {
     let mut values = Values::start(V::VARIABLES);
     let mut f16 = F16::new();
     f16.initialize(0.0, &mut values, &Log::silent()).unwrap();
-    for (input, trim) in [(V::ThrottleCmd, V::TrimThrottle), (V::ElevatorCmd, V::TrimElevator), (V::AileronCmd, V::TrimAileron), (V::RudderCmd, V::TrimRudder)] {
+    for (input, trim) in [
+        (V::ThrottleCmd, V::TrimThrottle),
+        (V::ElevatorCmd, V::TrimElevator),
+        (V::AileronCmd, V::TrimAileron),
+        (V::RudderCmd, V::TrimRudder),
+    ] {
         let value = values.real(trim);
         values.set_real(input, value);
     }
@@ -23,13 +28,28 @@ fn trimmed() -> (F16, Values) {
 fn benches(c: &mut Criterion) {
     let airframe = Airframe::new(0.35);
     let trim = flightfmu::models::f16::trim::trim(
-        &flightfmu::models::f16::trim::TrimRequest { vt: 153.0, altitude: 0.0, gamma: 0.0, psi: 0.0, kind: flightfmu::models::f16::trim::TrimKind::WingsLevel },
+        &flightfmu::models::f16::trim::TrimRequest {
+            vt: 153.0,
+            altitude: 0.0,
+            gamma: 0.0,
+            psi: 0.0,
+            kind: flightfmu::models::f16::trim::TrimKind::WingsLevel,
+        },
         &airframe,
     )
     .unwrap();
     let controls: Controls = trim.controls;
     let wind = Vector3::new(-5.0, 2.0, 0.0);
-    c.bench_function("f16 derivative evaluation", |b| b.iter(|| evaluate(black_box(&trim.state), black_box(&controls), black_box(&wind), &airframe)));
+    c.bench_function("f16 derivative evaluation", |b| {
+        b.iter(|| {
+            evaluate(
+                black_box(&trim.state),
+                black_box(&controls),
+                black_box(&wind),
+                &airframe,
+            )
+        })
+    });
 
     // Flights restart from trim every 2000 steps (10 s), so that the unstable bare airframe
     // never drifts far from where it is measured.
@@ -53,34 +73,64 @@ fn benches(c: &mut Criterion) {
     let info = F16::info();
     let name = c"bench";
     let guid = std::ffi::CString::new(info.guid()).unwrap();
-    let callbacks = ffi::fmi2CallbackFunctions { logger: None, allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: std::ptr::null_mut() };
+    let callbacks = ffi::fmi2CallbackFunctions {
+        logger: None,
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
     unsafe {
-        let inst = api::instantiate::<F16>(name.as_ptr(), ffi::fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &callbacks, 0, 0);
+        let inst = api::instantiate::<F16>(
+            name.as_ptr(),
+            ffi::fmi2CoSimulation,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &callbacks,
+            0,
+            0,
+        );
         assert!(!inst.is_null());
         api::setup_experiment::<F16>(inst, 0, 0.0, 0.0, 0, 0.0);
         api::enter_initialization_mode::<F16>(inst);
         api::exit_initialization_mode::<F16>(inst);
-        let (trims, inputs) = ([V::TrimThrottle as u32, V::TrimElevator as u32, V::TrimAileron as u32, V::TrimRudder as u32], [V::ThrottleCmd as u32, V::ElevatorCmd as u32, V::AileronCmd as u32, V::RudderCmd as u32]);
+        let (trims, inputs) = (
+            [
+                V::TrimThrottle as u32,
+                V::TrimElevator as u32,
+                V::TrimAileron as u32,
+                V::TrimRudder as u32,
+            ],
+            [
+                V::ThrottleCmd as u32,
+                V::ElevatorCmd as u32,
+                V::AileronCmd as u32,
+                V::RudderCmd as u32,
+            ],
+        );
         let mut u = [0.0; 4];
         api::get_real::<F16>(inst, trims.as_ptr(), 4, u.as_mut_ptr());
         api::set_real::<F16>(inst, inputs.as_ptr(), 4, u.as_ptr());
         let mut trimmed_state: ffi::fmi2FMUstate = std::ptr::null_mut();
         api::get_fmu_state::<F16>(inst, &mut trimmed_state);
-        c.bench_function("fmi2DoStep of 0.005 s (one RK4 step and all outputs)", |b| {
-            b.iter_custom(|iters| {
-                let mut t = 0.0;
-                let clock = std::time::Instant::now();
-                for k in 0..iters {
-                    if k % 2000 == 0 {
-                        api::set_fmu_state::<F16>(inst, trimmed_state);
-                        t = 0.0;
+        c.bench_function(
+            "fmi2DoStep of 0.005 s (one RK4 step and all outputs)",
+            |b| {
+                b.iter_custom(|iters| {
+                    let mut t = 0.0;
+                    let clock = std::time::Instant::now();
+                    for k in 0..iters {
+                        if k % 2000 == 0 {
+                            api::set_fmu_state::<F16>(inst, trimmed_state);
+                            t = 0.0;
+                        }
+                        assert_eq!(api::do_step::<F16>(inst, t, 0.005, 1), ffi::fmi2OK);
+                        t += 0.005;
                     }
-                    assert_eq!(api::do_step::<F16>(inst, t, 0.005, 1), ffi::fmi2OK);
-                    t += 0.005;
-                }
-                clock.elapsed()
-            })
-        });
+                    clock.elapsed()
+                })
+            },
+        );
         api::free_fmu_state::<F16>(inst, &mut trimmed_state);
         api::free_instance::<F16>(inst);
     }

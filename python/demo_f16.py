@@ -1,5 +1,5 @@
-"""The F-16 demo: a trimmed flight of 60 s and an elevator doublet at xcg 0.30, flown with
-fmpy from dist/F16.fmu; CSV and PNG files under out/."""
+"""The F-16 demo: a trimmed level flight of 60 s, a trimmed coordinated turn and an elevator
+doublet at xcg 0.30, flown with fmpy from dist/F16.fmu; CSV and PNG files under out/."""
 
 import argparse
 import math
@@ -28,6 +28,7 @@ def plot(path, rows, title, panels):
         for name, scale, style in curves:
             ax.plot(rows["time"], rows[name] * scale, style, label=name)
         ax.set_ylabel(label)
+        ax.ticklabel_format(axis="y", useOffset=False)
         ax.grid(True, alpha=0.3)
         if len(curves) > 1:
             ax.legend(loc="best", fontsize=8)
@@ -60,6 +61,32 @@ def main():
     written += [csv, png]
     print(f"trimmed flight: throttle {trim['trim_throttle']:.4f}, elevator {trim['trim_elevator'] * DEG:.4f} deg; "
           f"after 60 s altitude changed {dh:.3e} m, airspeed {dvt:.3e} m/s")
+
+    rows, trim = fly(fmu, parameters={"trim_mode": 2, "trim_turn_rate": 0.05}, stop_time=60.0)
+    csv, png = os.path.join(args.out, "f16_turn.csv"), os.path.join(args.out, "f16_turn.png")
+    save_csv(csv, rows)
+    fig, (track, angles) = plt.subplots(1, 2, figsize=(12, 5))
+    track.plot(rows["pos_e"], rows["pos_n"], "b-")
+    track.plot(rows["pos_e"][0], rows["pos_n"][0], "go", label="start")
+    track.set_xlabel("east [m]")
+    track.set_ylabel("north [m]")
+    track.set_aspect("equal")
+    track.grid(True, alpha=0.3)
+    track.legend()
+    track.set_title("ground track")
+    for name, style in [("phi", "b-"), ("psi", "r-"), ("alpha", "g-"), ("beta", "k-")]:
+        angles.plot(rows["time"], rows[name] * DEG, style, label=name)
+    angles.set_xlabel("time [s]")
+    angles.set_ylabel("[deg]")
+    angles.grid(True, alpha=0.3)
+    angles.legend()
+    fig.suptitle("F-16 trimmed in a coordinated turn at 0.05 rad/s (2.9°/s), 153 m/s, sea level, xcg 0.35: 60 s open loop")
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
+    written += [csv, png]
+    print(f"coordinated turn: bank {rows['phi'][0] * DEG:.2f} deg, heading after 60 s {rows['psi'][-1] * DEG:.2f} deg "
+          f"(expected {0.05 * 60 * DEG:.2f}), altitude change {rows['h'][-1] - rows['h'][0]:.2e} m")
 
     rows, trim = fly(fmu, parameters={"xcg": 0.30}, stop_time=20.0, elevator=doublet)
     csv, png = os.path.join(args.out, "f16_doublet.csv"), os.path.join(args.out, "f16_doublet.png")

@@ -43,28 +43,96 @@ fn every_exported_function_has_the_header_signature() {
     let _: h::fmi2GetBooleanStatusTYPE = Some(fmi2GetBooleanStatus);
     let _: h::fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);
     // fmi2Instantiate takes the callback struct, a type of each crate: compared by layout.
-    let _: unsafe extern "C" fn(ffi::fmi2String, ffi::fmi2Type, ffi::fmi2String, ffi::fmi2String, *const ffi::fmi2CallbackFunctions, ffi::fmi2Boolean, ffi::fmi2Boolean) -> ffi::fmi2Component = fmi2Instantiate;
+    let _: unsafe extern "C" fn(
+        ffi::fmi2String,
+        ffi::fmi2Type,
+        ffi::fmi2String,
+        ffi::fmi2String,
+        *const ffi::fmi2CallbackFunctions,
+        ffi::fmi2Boolean,
+        ffi::fmi2Boolean,
+    ) -> ffi::fmi2Component = fmi2Instantiate;
 }
 
 #[test]
 fn the_callback_struct_and_enums_match_the_header() {
     use std::mem::{align_of, offset_of, size_of};
-    assert_eq!(size_of::<ffi::fmi2CallbackFunctions>(), size_of::<h::fmi2CallbackFunctions>());
-    assert_eq!(align_of::<ffi::fmi2CallbackFunctions>(), align_of::<h::fmi2CallbackFunctions>());
-    assert_eq!(offset_of!(ffi::fmi2CallbackFunctions, logger), offset_of!(h::fmi2CallbackFunctions, logger));
-    assert_eq!(offset_of!(ffi::fmi2CallbackFunctions, allocateMemory), offset_of!(h::fmi2CallbackFunctions, allocateMemory));
-    assert_eq!(offset_of!(ffi::fmi2CallbackFunctions, freeMemory), offset_of!(h::fmi2CallbackFunctions, freeMemory));
-    assert_eq!(offset_of!(ffi::fmi2CallbackFunctions, stepFinished), offset_of!(h::fmi2CallbackFunctions, stepFinished));
-    assert_eq!(offset_of!(ffi::fmi2CallbackFunctions, componentEnvironment), offset_of!(h::fmi2CallbackFunctions, componentEnvironment));
-    let _: h::fmi2CallbackLogger = None::<unsafe extern "C" fn(ffi::fmi2ComponentEnvironment, ffi::fmi2String, ffi::fmi2Status, ffi::fmi2String, ffi::fmi2String, ...)>;
     assert_eq!(
-        [ffi::fmi2OK, ffi::fmi2Warning, ffi::fmi2Discard, ffi::fmi2Error, ffi::fmi2Fatal, ffi::fmi2Pending],
-        [h::fmi2Status_fmi2OK, h::fmi2Status_fmi2Warning, h::fmi2Status_fmi2Discard, h::fmi2Status_fmi2Error, h::fmi2Status_fmi2Fatal, h::fmi2Status_fmi2Pending]
+        size_of::<ffi::fmi2CallbackFunctions>(),
+        size_of::<h::fmi2CallbackFunctions>()
     );
-    assert_eq!([ffi::fmi2ModelExchange, ffi::fmi2CoSimulation], [h::fmi2Type_fmi2ModelExchange, h::fmi2Type_fmi2CoSimulation]);
     assert_eq!(
-        [ffi::fmi2DoStepStatus, ffi::fmi2PendingStatus, ffi::fmi2LastSuccessfulTime, ffi::fmi2Terminated],
-        [h::fmi2StatusKind_fmi2DoStepStatus, h::fmi2StatusKind_fmi2PendingStatus, h::fmi2StatusKind_fmi2LastSuccessfulTime, h::fmi2StatusKind_fmi2Terminated]
+        align_of::<ffi::fmi2CallbackFunctions>(),
+        align_of::<h::fmi2CallbackFunctions>()
     );
-    assert_eq!(unsafe { std::ffi::CStr::from_ptr(fmi2_exports::fmi2GetVersion()) }, std::ffi::CStr::from_bytes_with_nul(h::fmi2Version).unwrap());
+    assert_eq!(
+        offset_of!(ffi::fmi2CallbackFunctions, logger),
+        offset_of!(h::fmi2CallbackFunctions, logger)
+    );
+    assert_eq!(
+        offset_of!(ffi::fmi2CallbackFunctions, allocateMemory),
+        offset_of!(h::fmi2CallbackFunctions, allocateMemory)
+    );
+    assert_eq!(
+        offset_of!(ffi::fmi2CallbackFunctions, freeMemory),
+        offset_of!(h::fmi2CallbackFunctions, freeMemory)
+    );
+    assert_eq!(
+        offset_of!(ffi::fmi2CallbackFunctions, stepFinished),
+        offset_of!(h::fmi2CallbackFunctions, stepFinished)
+    );
+    assert_eq!(
+        offset_of!(ffi::fmi2CallbackFunctions, componentEnvironment),
+        offset_of!(h::fmi2CallbackFunctions, componentEnvironment)
+    );
+    let _: h::fmi2CallbackLogger = None::<
+        unsafe extern "C" fn(
+            ffi::fmi2ComponentEnvironment,
+            ffi::fmi2String,
+            ffi::fmi2Status,
+            ffi::fmi2String,
+            ffi::fmi2String,
+            ...
+        ),
+    >;
+    assert_eq!(
+        [
+            ffi::fmi2OK,
+            ffi::fmi2Warning,
+            ffi::fmi2Discard,
+            ffi::fmi2Error,
+            ffi::fmi2Fatal,
+            ffi::fmi2Pending
+        ],
+        [
+            h::fmi2Status_fmi2OK,
+            h::fmi2Status_fmi2Warning,
+            h::fmi2Status_fmi2Discard,
+            h::fmi2Status_fmi2Error,
+            h::fmi2Status_fmi2Fatal,
+            h::fmi2Status_fmi2Pending
+        ]
+    );
+    assert_eq!(
+        [ffi::fmi2ModelExchange, ffi::fmi2CoSimulation],
+        [h::fmi2Type_fmi2ModelExchange, h::fmi2Type_fmi2CoSimulation]
+    );
+    assert_eq!(
+        [
+            ffi::fmi2DoStepStatus,
+            ffi::fmi2PendingStatus,
+            ffi::fmi2LastSuccessfulTime,
+            ffi::fmi2Terminated
+        ],
+        [
+            h::fmi2StatusKind_fmi2DoStepStatus,
+            h::fmi2StatusKind_fmi2PendingStatus,
+            h::fmi2StatusKind_fmi2LastSuccessfulTime,
+            h::fmi2StatusKind_fmi2Terminated
+        ]
+    );
+    assert_eq!(
+        unsafe { std::ffi::CStr::from_ptr(fmi2_exports::fmi2GetVersion()) },
+        std::ffi::CStr::from_bytes_with_nul(h::fmi2Version).unwrap()
+    );
 }

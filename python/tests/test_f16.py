@@ -70,15 +70,15 @@ def test_the_doublet_pitches_nose_up_then_down_and_recovers(doublet_run):
 def test_fmpy_simulate_fmu_gives_the_same_flight(fmu, run, request):
     rows, trim = request.getfixturevalue(run)
     parameters = {"xcg": 0.30} if run == "doublet_run" else {}
-    signals = np.zeros(len(rows), dtype=[("time", float), ("throttle_cmd", float), ("elevator_cmd", float),
-                                         ("aileron_cmd", float), ("rudder_cmd", float)])
+    signals = np.zeros(len(rows), dtype=[(n, float) for n in ["time", "throttle_cmd", "elevator_cmd", "aileron_cmd",
+                                                               "rudder_cmd", "wind_n", "wind_e", "wind_d"]])
     signals["time"] = rows["time"]
     signals["throttle_cmd"] = trim["trim_throttle"]
     signals["elevator_cmd"] = np.append(rows["elevator_cmd"][1:], rows["elevator_cmd"][-1])
     signals["aileron_cmd"] = trim["trim_aileron"]
     signals["rudder_cmd"] = trim["trim_rudder"]
     result = simulate_fmu(fmu, start_values=parameters, input=signals, output=OUTPUTS, step_size=STEP,
-                          stop_time=rows["time"][-1], fmi_type="CoSimulation")
+                          output_interval=STEP, stop_time=rows["time"][-1], fmi_type="CoSimulation")
     assert len(result) == len(rows)
     for name in OUTPUTS:
         np.testing.assert_allclose(result[name][1:], rows[name][1:], rtol=1e-12, atol=1e-12, err_msg=name)

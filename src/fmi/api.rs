@@ -2,6 +2,12 @@
 //! touched. Every entry catches panics (they never cross into C: the instance goes to the
 //! fatal state and fmi2Fatal is returned) and checks every pointer it is given.
 //! [`crate::export_fmu!`] exports them under their C names.
+//!
+//! # Safety
+//! Each function takes its pointers as the FMI 2.0 standard defines them: NULL or valid for
+//! the given length. NULL, foreign instance and state pointers are refused; a dangling one
+//! cannot be detected.
+#![allow(clippy::missing_safety_doc)]
 
 use std::any::Any;
 use std::ffi::{c_char, CStr, CString};
@@ -57,7 +63,9 @@ unsafe fn with_instance<M: Model>(
     body: impl FnOnce(&mut Instance<M>) -> Result<fmi2Status, Refused>,
 ) -> fmi2Status {
     // Without a valid instance there is no logger to explain this: only the status is left.
-    let Some(handle) = handle::<M>(c) else { return fmi2Error };
+    let Some(handle) = handle::<M>(c) else {
+        return fmi2Error;
+    };
     let result = catch_unwind(AssertUnwindSafe(|| body(&mut handle.instance)));
     match result {
         Ok(Ok(status)) | Ok(Err(status)) => status,
@@ -138,7 +146,10 @@ pub unsafe fn instantiate<M: Model>(
             return refuse("instanceName must be a non-empty string".into());
         }
         if fmu_type != fmi2CoSimulation {
-            return refuse(format!("{} supports fmi2CoSimulation only (fmuType = {fmu_type})", info.identifier));
+            return refuse(format!(
+                "{} supports fmi2CoSimulation only (fmuType = {fmu_type})",
+                info.identifier
+            ));
         }
         let expected = info.guid();
         match c_str(guid) {
@@ -151,7 +162,10 @@ pub unsafe fn instantiate<M: Model>(
             }
         }
         log.event(&format!("instantiated {} {expected}", info.identifier));
-        let handle = Box::new(Handle { tag: instance_tag::<M>(), instance: Instance::<M>::new(log) });
+        let handle = Box::new(Handle {
+            tag: instance_tag::<M>(),
+            instance: Instance::<M>::new(log),
+        });
         Box::into_raw(handle) as fmi2Component
     }));
     result.unwrap_or(std::ptr::null_mut())
@@ -175,7 +189,9 @@ pub unsafe fn set_debug_logging<M: Model>(
 ) -> fmi2Status {
     const F: &str = "fmi2SetDebugLogging";
     with_instance::<M>(c, F, |i| {
-        let Some(pointers) = slice(categories, n_categories) else { return Err(null(i, F, "categories")) };
+        let Some(pointers) = slice(categories, n_categories) else {
+            return Err(null(i, F, "categories"));
+        };
         let mut names = Vec::with_capacity(pointers.len());
         for &p in pointers {
             match c_str(p) {
@@ -196,16 +212,23 @@ pub unsafe fn setup_experiment<M: Model>(
     stop_time: fmi2Real,
 ) -> fmi2Status {
     with_instance::<M>(c, "fmi2SetupExperiment", |i| {
-        done(i.setup_experiment(start_time, (stop_time_defined != fmi2False).then_some(stop_time)))
+        done(i.setup_experiment(
+            start_time,
+            (stop_time_defined != fmi2False).then_some(stop_time),
+        ))
     })
 }
 
 pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    with_instance::<M>(c, "fmi2EnterInitializationMode", |i| done(i.enter_initialization_mode()))
+    with_instance::<M>(c, "fmi2EnterInitializationMode", |i| {
+        done(i.enter_initialization_mode())
+    })
 }
 
 pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    with_instance::<M>(c, "fmi2ExitInitializationMode", |i| done(i.exit_initialization_mode()))
+    with_instance::<M>(c, "fmi2ExitInitializationMode", |i| {
+        done(i.exit_initialization_mode())
+    })
 }
 
 pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
@@ -225,27 +248,46 @@ unsafe fn get<M: Model, T>(
     read: impl FnMut(&Value) -> Option<T>,
 ) -> fmi2Status {
     with_instance::<M>(c, function, |i| {
-        let Some(vrs) = slice(vr, nvr) else { return Err(null(i, function, "vr[]")) };
-        let Some(out) = slice_mut(value, nvr) else { return Err(null(i, function, "value[]")) };
+        let Some(vrs) = slice(vr, nvr) else {
+            return Err(null(i, function, "vr[]"));
+        };
+        let Some(out) = slice_mut(value, nvr) else {
+            return Err(null(i, function, "value[]"));
+        };
         done(i.get(function, vrs, out, read))
     })
 }
 
-pub unsafe fn get_real<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
+pub unsafe fn get_real<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
     get::<M, _>(c, "fmi2GetReal", vr, nvr, value, |v| match v {
         Value::Real(r) => Some(*r),
         _ => None,
     })
 }
 
-pub unsafe fn get_integer<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status {
+pub unsafe fn get_integer<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
     get::<M, _>(c, "fmi2GetInteger", vr, nvr, value, |v| match v {
         Value::Integer(i) => Some(*i),
         _ => None,
     })
 }
 
-pub unsafe fn get_boolean<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe fn get_boolean<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     get::<M, _>(c, "fmi2GetBoolean", vr, nvr, value, |v| match v {
         Value::Boolean(b) => Some(if *b { fmi2True } else { fmi2False }),
         _ => None,
@@ -253,7 +295,12 @@ pub unsafe fn get_boolean<M: Model>(c: fmi2Component, vr: *const fmi2ValueRefere
 }
 
 /// The strings stay valid until the next call that changes them, as the standard requires.
-pub unsafe fn get_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
+pub unsafe fn get_string<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
     get::<M, _>(c, "fmi2GetString", vr, nvr, value, |v| match v {
         Value::String(s) => Some(s.as_ptr()),
         _ => None,
@@ -269,38 +316,69 @@ unsafe fn set<M: Model, T: Copy>(
     convert: impl Fn(T) -> Result<Value, String>,
 ) -> fmi2Status {
     with_instance::<M>(c, function, |i| {
-        let Some(vrs) = slice(vr, nvr) else { return Err(null(i, function, "vr[]")) };
-        let Some(inputs) = slice(value, nvr) else { return Err(null(i, function, "value[]")) };
+        let Some(vrs) = slice(vr, nvr) else {
+            return Err(null(i, function, "vr[]"));
+        };
+        let Some(inputs) = slice(value, nvr) else {
+            return Err(null(i, function, "value[]"));
+        };
         let mut values = Vec::with_capacity(nvr);
         for (vr, &v) in vrs.iter().zip(inputs) {
             match convert(v) {
                 Ok(v) => values.push(v),
-                Err(message) => return Err(i.refuse(function, &format!("value reference {vr}: {message}"))),
+                Err(message) => {
+                    return Err(i.refuse(function, &format!("value reference {vr}: {message}")))
+                }
             }
         }
         done(i.set(function, vrs, values))
     })
 }
 
-pub unsafe fn set_real<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
+pub unsafe fn set_real<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
     set::<M, _>(c, "fmi2SetReal", vr, nvr, value, |v| Ok(Value::Real(v)))
 }
 
-pub unsafe fn set_integer<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status {
-    set::<M, _>(c, "fmi2SetInteger", vr, nvr, value, |v| Ok(Value::Integer(v)))
+pub unsafe fn set_integer<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    set::<M, _>(c, "fmi2SetInteger", vr, nvr, value, |v| {
+        Ok(Value::Integer(v))
+    })
 }
 
-pub unsafe fn set_boolean<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> fmi2Status {
-    set::<M, _>(c, "fmi2SetBoolean", vr, nvr, value, |v| Ok(Value::Boolean(v != fmi2False)))
+pub unsafe fn set_boolean<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    set::<M, _>(c, "fmi2SetBoolean", vr, nvr, value, |v| {
+        Ok(Value::Boolean(v != fmi2False))
+    })
 }
 
-pub unsafe fn set_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
+pub unsafe fn set_string<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
     set::<M, _>(c, "fmi2SetString", vr, nvr, value, |p| {
         if p.is_null() {
             return Err("the string is NULL".into());
         }
         let s = CStr::from_ptr(p);
-        s.to_str().map_err(|_| "the string is not UTF-8".to_string())?;
+        s.to_str()
+            .map_err(|_| "the string is not UTF-8".to_string())?;
         Ok(Value::String(CString::from(s)))
     })
 }
@@ -314,7 +392,12 @@ unsafe fn state_handle<'a, M: Model>(state: fmi2FMUstate) -> Option<&'a mut Stat
 unsafe fn put_state<M: Model>(state: *mut fmi2FMUstate, snapshot: Snapshot<M>) {
     match state_handle::<M>(*state) {
         Some(existing) => existing.snapshot = snapshot,
-        None => *state = Box::into_raw(Box::new(StateHandle { tag: state_tag::<M>(), snapshot })) as fmi2FMUstate,
+        None => {
+            *state = Box::into_raw(Box::new(StateHandle {
+                tag: state_tag::<M>(),
+                snapshot,
+            })) as fmi2FMUstate
+        }
     }
 }
 
@@ -360,20 +443,31 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
     })
 }
 
-pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+pub unsafe fn serialized_fmu_state_size<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
     const F: &str = "fmi2SerializedFMUstateSize";
     with_instance::<M>(c, F, |i| {
         i.expect(F, allowed::ALIVE)?;
         let Some(saved) = state_handle::<M>(state) else {
             return Err(i.refuse(F, "FMUstate is NULL or not a state of this FMU"));
         };
-        let Some(size) = size.as_mut() else { return Err(null(i, F, "size")) };
+        let Some(size) = size.as_mut() else {
+            return Err(null(i, F, "size"));
+        };
         *size = i.serialize(&saved.snapshot).len();
         Ok(fmi2OK)
     })
 }
 
-pub unsafe fn serialize_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> fmi2Status {
+pub unsafe fn serialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
     const F: &str = "fmi2SerializeFMUstate";
     with_instance::<M>(c, F, |i| {
         i.expect(F, allowed::ALIVE)?;
@@ -382,19 +476,34 @@ pub unsafe fn serialize_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstat
         };
         let blob = i.serialize(&saved.snapshot);
         if size != blob.len() {
-            return Err(i.refuse(F, &format!("size = {size}, but the state takes {} bytes (fmi2SerializedFMUstateSize)", blob.len())));
+            return Err(i.refuse(
+                F,
+                &format!(
+                    "size = {size}, but the state takes {} bytes (fmi2SerializedFMUstateSize)",
+                    blob.len()
+                ),
+            ));
         }
-        let Some(out) = slice_mut(bytes as *mut u8, size) else { return Err(null(i, F, "serializedState")) };
+        let Some(out) = slice_mut(bytes as *mut u8, size) else {
+            return Err(null(i, F, "serializedState"));
+        };
         out.copy_from_slice(&blob);
         Ok(fmi2OK)
     })
 }
 
-pub unsafe fn deserialize_fmu_state<M: Model>(c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe fn deserialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     const F: &str = "fmi2DeSerializeFMUstate";
     with_instance::<M>(c, F, |i| {
         i.expect(F, allowed::ALIVE)?;
-        let Some(blob) = slice(bytes as *const u8, size) else { return Err(null(i, F, "serializedState")) };
+        let Some(blob) = slice(bytes as *const u8, size) else {
+            return Err(null(i, F, "serializedState"));
+        };
         if state.is_null() {
             return Err(null(i, F, "FMUstate"));
         }
@@ -420,7 +529,10 @@ pub unsafe fn get_directional_derivative<M: Model>(
     const F: &str = "fmi2GetDirectionalDerivative";
     with_instance::<M>(c, F, |i| {
         i.expect(F, allowed::GET)?;
-        Err(i.refuse(F, "not provided by this FMU (providesDirectionalDerivative = false)"))
+        Err(i.refuse(
+            F,
+            "not provided by this FMU (providesDirectionalDerivative = false)",
+        ))
     })
 }
 
@@ -434,7 +546,10 @@ pub unsafe fn set_real_input_derivatives<M: Model>(
     const F: &str = "fmi2SetRealInputDerivatives";
     with_instance::<M>(c, F, |i| {
         i.expect(F, allowed::SET)?;
-        Err(i.refuse(F, "this FMU holds its inputs constant over a step (canInterpolateInputs = false)"))
+        Err(i.refuse(
+            F,
+            "this FMU holds its inputs constant over a step (canInterpolateInputs = false)",
+        ))
     })
 }
 
@@ -448,7 +563,10 @@ pub unsafe fn get_real_output_derivatives<M: Model>(
     const F: &str = "fmi2GetRealOutputDerivatives";
     with_instance::<M>(c, F, |i| {
         i.expect(F, allowed::OUTPUT_DERIVATIVES)?;
-        Err(i.refuse(F, "this FMU provides no output derivatives (maxOutputDerivativeOrder = 0)"))
+        Err(i.refuse(
+            F,
+            "this FMU provides no output derivatives (maxOutputDerivativeOrder = 0)",
+        ))
     })
 }
 
@@ -458,7 +576,9 @@ pub unsafe fn do_step<M: Model>(
     communication_step_size: fmi2Real,
     _no_set_fmu_state_prior_to_current_point: fmi2Boolean,
 ) -> fmi2Status {
-    with_instance::<M>(c, "fmi2DoStep", |i| done(i.do_step(current_communication_point, communication_step_size)))
+    with_instance::<M>(c, "fmi2DoStep", |i| {
+        done(i.do_step(current_communication_point, communication_step_size))
+    })
 }
 
 pub unsafe fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
@@ -479,7 +599,9 @@ unsafe fn status<M: Model, T>(
 ) -> fmi2Status {
     with_instance::<M>(c, function, |i| {
         i.expect(function, allowed::STATUS)?;
-        let Some(out) = value.as_mut() else { return Err(null(i, function, "value")) };
+        let Some(out) = value.as_mut() else {
+            return Err(null(i, function, "value"));
+        };
         match answer(i) {
             Some(v) => {
                 *out = v;
@@ -492,23 +614,61 @@ unsafe fn status<M: Model, T>(
 
 const NOT_PENDING: &str = "this status kind is not available: this FMU never returns fmi2Pending";
 
-pub unsafe fn get_status<M: Model>(c: fmi2Component, _kind: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
+pub unsafe fn get_status<M: Model>(
+    c: fmi2Component,
+    _kind: fmi2StatusKind,
+    value: *mut fmi2Status,
+) -> fmi2Status {
     status::<M, _>(c, "fmi2GetStatus", value, |_| None, NOT_PENDING)
 }
 
-pub unsafe fn get_real_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
-    status::<M, _>(c, "fmi2GetRealStatus", value, |i| (kind == fmi2LastSuccessfulTime).then(|| i.time()), "only fmi2LastSuccessfulTime is a Real status")
+pub unsafe fn get_real_status<M: Model>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    status::<M, _>(
+        c,
+        "fmi2GetRealStatus",
+        value,
+        |i| (kind == fmi2LastSuccessfulTime).then(|| i.time()),
+        "only fmi2LastSuccessfulTime is a Real status",
+    )
 }
 
-pub unsafe fn get_integer_status<M: Model>(c: fmi2Component, _kind: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status {
-    status::<M, _>(c, "fmi2GetIntegerStatus", value, |_| None, "FMI 2.0 defines no Integer status")
+pub unsafe fn get_integer_status<M: Model>(
+    c: fmi2Component,
+    _kind: fmi2StatusKind,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    status::<M, _>(
+        c,
+        "fmi2GetIntegerStatus",
+        value,
+        |_| None,
+        "FMI 2.0 defines no Integer status",
+    )
 }
 
-pub unsafe fn get_boolean_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe fn get_boolean_status<M: Model>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     // The FMU never asks to end the simulation on its own.
-    status::<M, _>(c, "fmi2GetBooleanStatus", value, |_| (kind == fmi2Terminated).then_some(fmi2False), "only fmi2Terminated is a Boolean status")
+    status::<M, _>(
+        c,
+        "fmi2GetBooleanStatus",
+        value,
+        |_| (kind == fmi2Terminated).then_some(fmi2False),
+        "only fmi2Terminated is a Boolean status",
+    )
 }
 
-pub unsafe fn get_string_status<M: Model>(c: fmi2Component, _kind: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
+pub unsafe fn get_string_status<M: Model>(
+    c: fmi2Component,
+    _kind: fmi2StatusKind,
+    value: *mut fmi2String,
+) -> fmi2Status {
     status::<M, _>(c, "fmi2GetStringStatus", value, |_| None, NOT_PENDING)
 }

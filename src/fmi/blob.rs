@@ -91,7 +91,9 @@ impl<'a> Reader<'a> {
     pub fn f64s(&mut self, n: usize) -> Result<Vec<f64>, String> {
         let count = self.u32()? as usize;
         if count != n {
-            return Err(format!("the state holds {count} numbers where {n} were expected"));
+            return Err(format!(
+                "the state holds {count} numbers where {n} were expected"
+            ));
         }
         (0..n).map(|_| self.f64()).collect()
     }
@@ -107,7 +109,8 @@ impl<'a> Reader<'a> {
         self.take(n)
     }
     pub fn str(&mut self) -> Result<&'a str, String> {
-        std::str::from_utf8(self.bytes()?).map_err(|_| "a string in the state is not UTF-8".to_string())
+        std::str::from_utf8(self.bytes()?)
+            .map_err(|_| "a string in the state is not UTF-8".to_string())
     }
     pub fn is_empty(&self) -> bool {
         self.bytes.is_empty()
@@ -137,7 +140,9 @@ pub fn open<'a>(identifier: &str, guid: &str, blob: &'a [u8]) -> Result<&'a [u8]
     let mut r = Reader::new(&body[MAGIC.len()..]);
     let version = r.u32()?;
     if version != FORMAT_VERSION {
-        return Err(format!("state format version {version}; this FMU reads version {FORMAT_VERSION}"));
+        return Err(format!(
+            "state format version {version}; this FMU reads version {FORMAT_VERSION}"
+        ));
     }
     let their_identifier = r.str()?;
     let their_guid = r.str()?;
@@ -174,7 +179,10 @@ mod tests {
         for i in 0..blob.len() * 8 {
             let mut bad = blob.clone();
             bad[i / 8] ^= 1 << (i % 8);
-            assert!(open("M", "{g}", &bad).is_err(), "bit {i} flipped was accepted");
+            assert!(
+                open("M", "{g}", &bad).is_err(),
+                "bit {i} flipped was accepted"
+            );
         }
     }
 

@@ -64,7 +64,12 @@ pub struct Variable {
 }
 
 impl Variable {
-    const fn new(name: &'static str, unit: &'static str, description: &'static str, start: Start) -> Self {
+    const fn new(
+        name: &'static str,
+        unit: &'static str,
+        description: &'static str,
+        start: Start,
+    ) -> Self {
         Variable {
             name,
             description,
@@ -79,29 +84,62 @@ impl Variable {
     }
 
     /// A fixed Real parameter.
-    pub const fn parameter(name: &'static str, unit: &'static str, start: f64, description: &'static str) -> Self {
-        Variable::new(name, unit, description, Start::Real(start)).causality(Causality::Parameter, Variability::Fixed)
+    pub const fn parameter(
+        name: &'static str,
+        unit: &'static str,
+        start: f64,
+        description: &'static str,
+    ) -> Self {
+        Variable::new(name, unit, description, Start::Real(start))
+            .causality(Causality::Parameter, Variability::Fixed)
     }
-    pub const fn integer_parameter(name: &'static str, start: i32, description: &'static str) -> Self {
-        Variable::new(name, "", description, Start::Integer(start)).causality(Causality::Parameter, Variability::Fixed)
+    pub const fn integer_parameter(
+        name: &'static str,
+        start: i32,
+        description: &'static str,
+    ) -> Self {
+        Variable::new(name, "", description, Start::Integer(start))
+            .causality(Causality::Parameter, Variability::Fixed)
     }
-    pub const fn boolean_parameter(name: &'static str, start: bool, description: &'static str) -> Self {
-        Variable::new(name, "", description, Start::Boolean(start)).causality(Causality::Parameter, Variability::Fixed)
+    pub const fn boolean_parameter(
+        name: &'static str,
+        start: bool,
+        description: &'static str,
+    ) -> Self {
+        Variable::new(name, "", description, Start::Boolean(start))
+            .causality(Causality::Parameter, Variability::Fixed)
     }
-    pub const fn string_parameter(name: &'static str, start: &'static str, description: &'static str) -> Self {
-        Variable::new(name, "", description, Start::String(start)).causality(Causality::Parameter, Variability::Fixed)
+    pub const fn string_parameter(
+        name: &'static str,
+        start: &'static str,
+        description: &'static str,
+    ) -> Self {
+        Variable::new(name, "", description, Start::String(start))
+            .causality(Causality::Parameter, Variability::Fixed)
     }
     /// A continuous Real input.
-    pub const fn input(name: &'static str, unit: &'static str, start: f64, description: &'static str) -> Self {
-        Variable::new(name, unit, description, Start::Real(start)).causality(Causality::Input, Variability::Continuous)
+    pub const fn input(
+        name: &'static str,
+        unit: &'static str,
+        start: f64,
+        description: &'static str,
+    ) -> Self {
+        Variable::new(name, unit, description, Start::Real(start))
+            .causality(Causality::Input, Variability::Continuous)
     }
     /// A continuous Real output.
     pub const fn output(name: &'static str, unit: &'static str, description: &'static str) -> Self {
-        Variable::new(name, unit, description, Start::Real(0.0)).causality(Causality::Output, Variability::Continuous)
+        Variable::new(name, unit, description, Start::Real(0.0))
+            .causality(Causality::Output, Variability::Continuous)
     }
     /// A Real output fixed by initialization (a trim result): variability discrete.
-    pub const fn discrete_output(name: &'static str, unit: &'static str, description: &'static str) -> Self {
-        Variable::new(name, unit, description, Start::Real(0.0)).causality(Causality::Output, Variability::Discrete)
+    pub const fn discrete_output(
+        name: &'static str,
+        unit: &'static str,
+        description: &'static str,
+    ) -> Self {
+        Variable::new(name, unit, description, Start::Real(0.0))
+            .causality(Causality::Output, Variability::Discrete)
     }
 
     pub const fn causality(mut self, causality: Causality, variability: Variability) -> Self {
@@ -133,14 +171,28 @@ impl Variable {
     fn initial(&self) -> Option<&'static str> {
         match self.causality {
             Causality::Parameter | Causality::Input => None, // the default, exact
-            Causality::Output | Causality::CalculatedParameter | Causality::Local => Some("calculated"),
+            Causality::Output | Causality::CalculatedParameter | Causality::Local => {
+                Some("calculated")
+            }
         }
     }
 
     /// The valid range as text, for messages: "[0.1, 0.6] 1".
     pub fn range_text(&self) -> String {
-        let bound = |v: f64| if v.is_finite() { format!("{v}") } else if v > 0.0 { "inf".into() } else { "-inf".into() };
-        let unit = if self.unit.is_empty() { String::new() } else { format!(" {}", self.unit) };
+        let bound = |v: f64| {
+            if v.is_finite() {
+                format!("{v}")
+            } else if v > 0.0 {
+                "inf".into()
+            } else {
+                "-inf".into()
+            }
+        };
+        let unit = if self.unit.is_empty() {
+            String::new()
+        } else {
+            format!(" {}", self.unit)
+        };
         format!("[{}, {}]{}", bound(self.min), bound(self.max), unit)
     }
 }
@@ -158,18 +210,78 @@ const RAD_TO_DEG: f64 = 180.0 / std::f64::consts::PI;
 
 /// Every unit a variable may use.
 pub const UNITS: &[Unit] = &[
-    Unit { name: "1", base: &[], factor: 1.0, display: None },
-    Unit { name: "%", base: &[], factor: 0.01, display: None },
-    Unit { name: "s", base: &[("s", 1)], factor: 1.0, display: None },
-    Unit { name: "1/s", base: &[("s", -1)], factor: 1.0, display: None },
-    Unit { name: "m", base: &[("m", 1)], factor: 1.0, display: None },
-    Unit { name: "m/s", base: &[("m", 1), ("s", -1)], factor: 1.0, display: Some(("km/h", 3.6)) },
-    Unit { name: "m/s2", base: &[("m", 1), ("s", -2)], factor: 1.0, display: None },
-    Unit { name: "kg", base: &[("kg", 1)], factor: 1.0, display: None },
-    Unit { name: "N", base: &[("kg", 1), ("m", 1), ("s", -2)], factor: 1.0, display: None },
-    Unit { name: "Pa", base: &[("kg", 1), ("m", -1), ("s", -2)], factor: 1.0, display: None },
-    Unit { name: "rad", base: &[("rad", 1)], factor: 1.0, display: Some(("deg", RAD_TO_DEG)) },
-    Unit { name: "rad/s", base: &[("rad", 1), ("s", -1)], factor: 1.0, display: Some(("deg/s", RAD_TO_DEG)) },
+    Unit {
+        name: "1",
+        base: &[],
+        factor: 1.0,
+        display: None,
+    },
+    Unit {
+        name: "%",
+        base: &[],
+        factor: 0.01,
+        display: None,
+    },
+    Unit {
+        name: "s",
+        base: &[("s", 1)],
+        factor: 1.0,
+        display: None,
+    },
+    Unit {
+        name: "1/s",
+        base: &[("s", -1)],
+        factor: 1.0,
+        display: None,
+    },
+    Unit {
+        name: "m",
+        base: &[("m", 1)],
+        factor: 1.0,
+        display: None,
+    },
+    Unit {
+        name: "m/s",
+        base: &[("m", 1), ("s", -1)],
+        factor: 1.0,
+        display: Some(("km/h", 3.6)),
+    },
+    Unit {
+        name: "m/s2",
+        base: &[("m", 1), ("s", -2)],
+        factor: 1.0,
+        display: None,
+    },
+    Unit {
+        name: "kg",
+        base: &[("kg", 1)],
+        factor: 1.0,
+        display: None,
+    },
+    Unit {
+        name: "N",
+        base: &[("kg", 1), ("m", 1), ("s", -2)],
+        factor: 1.0,
+        display: None,
+    },
+    Unit {
+        name: "Pa",
+        base: &[("kg", 1), ("m", -1), ("s", -2)],
+        factor: 1.0,
+        display: None,
+    },
+    Unit {
+        name: "rad",
+        base: &[("rad", 1)],
+        factor: 1.0,
+        display: Some(("deg", RAD_TO_DEG)),
+    },
+    Unit {
+        name: "rad/s",
+        base: &[("rad", 1), ("s", -1)],
+        factor: 1.0,
+        display: Some(("deg/s", RAD_TO_DEG)),
+    },
 ];
 
 pub fn unit(name: &str) -> Option<&'static Unit> {
@@ -181,8 +293,14 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logEvents", "Initialization, trim results, resets"),
     ("logStatusWarning", "Messages with status fmi2Warning"),
     ("logStatusDiscard", "Messages with status fmi2Discard"),
-    ("logStatusError", "Messages with status fmi2Error: wrong calls, bad values, failed steps"),
-    ("logStatusFatal", "Messages with status fmi2Fatal: internal errors"),
+    (
+        "logStatusError",
+        "Messages with status fmi2Error: wrong calls, bad values, failed steps",
+    ),
+    (
+        "logStatusFatal",
+        "Messages with status fmi2Fatal: internal errors",
+    ),
 ];
 
 /// What the model says about itself besides its variables.
@@ -197,7 +315,10 @@ pub struct ModelInfo {
 
 impl ModelInfo {
     pub fn variable(&self, name: &str) -> Option<(usize, &'static Variable)> {
-        self.variables.iter().enumerate().find(|(_, v)| v.name == name)
+        self.variables
+            .iter()
+            .enumerate()
+            .find(|(_, v)| v.name == name)
     }
 
     /// The GUID: a hash of the description itself, so a changed interface gets a new one.
@@ -232,7 +353,11 @@ impl ModelInfo {
         self.write_units(x)?;
         writeln!(x, "  <LogCategories>")?;
         for (name, description) in LOG_CATEGORIES {
-            writeln!(x, r#"    <Category name="{name}" description="{}"/>"#, escape(description))?;
+            writeln!(
+                x,
+                r#"    <Category name="{name}" description="{}"/>"#,
+                escape(description)
+            )?;
         }
         writeln!(x, "  </LogCategories>")?;
         writeln!(
@@ -251,13 +376,28 @@ impl ModelInfo {
 
     fn write_units(&self, x: &mut String) -> std::fmt::Result {
         writeln!(x, "  <UnitDefinitions>")?;
-        for u in UNITS.iter().filter(|u| self.variables.iter().any(|v| v.unit == u.name)) {
+        for u in UNITS
+            .iter()
+            .filter(|u| self.variables.iter().any(|v| v.unit == u.name))
+        {
             writeln!(x, r#"    <Unit name="{}">"#, escape(u.name))?;
-            let exponents: String = u.base.iter().map(|(b, e)| format!(r#" {b}="{e}""#)).collect();
-            let factor = if u.factor != 1.0 { format!(r#" factor="{}""#, u.factor) } else { String::new() };
+            let exponents: String = u
+                .base
+                .iter()
+                .map(|(b, e)| format!(r#" {b}="{e}""#))
+                .collect();
+            let factor = if u.factor != 1.0 {
+                format!(r#" factor="{}""#, u.factor)
+            } else {
+                String::new()
+            };
             writeln!(x, "      <BaseUnit{exponents}{factor}/>")?;
             if let Some((name, factor)) = u.display {
-                writeln!(x, r#"      <DisplayUnit name="{}" factor="{factor}"/>"#, escape(name))?;
+                writeln!(
+                    x,
+                    r#"      <DisplayUnit name="{}" factor="{factor}"/>"#,
+                    escape(name)
+                )?;
             }
             writeln!(x, "    </Unit>")?;
         }
@@ -267,20 +407,40 @@ impl ModelInfo {
     fn write_structure(&self, x: &mut String) -> std::fmt::Result {
         writeln!(x, "  <ModelStructure>")?;
         writeln!(x, "    <Outputs>")?;
-        for (i, v) in self.variables.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output) {
+        for (i, v) in self
+            .variables
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.causality == Causality::Output)
+        {
             let deps: Vec<String> = v
                 .depends_on
                 .iter()
-                .map(|name| (self.variable(name).expect("depends_on names an existing input").0 + 1).to_string())
+                .map(|name| {
+                    (self
+                        .variable(name)
+                        .expect("depends_on names an existing input")
+                        .0
+                        + 1)
+                    .to_string()
+                })
                 .collect();
-            writeln!(x, r#"      <Unknown index="{}" dependencies="{}"/>"#, i + 1, deps.join(" "))?;
+            writeln!(
+                x,
+                r#"      <Unknown index="{}" dependencies="{}"/>"#,
+                i + 1,
+                deps.join(" ")
+            )?;
         }
         writeln!(x, "    </Outputs>")?;
         writeln!(x, "    <InitialUnknowns>")?;
         // Outputs and calculated parameters, computed at initialization from the parameters
         // and the inputs' start values: no dependencies attribute (depends on all knowns).
         for (i, _) in self.variables.iter().enumerate().filter(|(_, v)| {
-            matches!(v.causality, Causality::Output | Causality::CalculatedParameter)
+            matches!(
+                v.causality,
+                Causality::Output | Causality::CalculatedParameter
+            )
         }) {
             writeln!(x, r#"      <Unknown index="{}"/>"#, i + 1)?;
         }
@@ -304,7 +464,10 @@ fn write_variable(x: &mut String, vr: usize, v: &Variable) -> std::fmt::Result {
         Variability::Discrete => "discrete",
         Variability::Continuous => "continuous",
     };
-    let initial = v.initial().map(|i| format!(r#" initial="{i}""#)).unwrap_or_default();
+    let initial = v
+        .initial()
+        .map(|i| format!(r#" initial="{i}""#))
+        .unwrap_or_default();
     writeln!(
         x,
         r#"    <ScalarVariable name="{}" valueReference="{vr}" description="{}" causality="{causality}" variability="{variability}"{initial}>"#,
@@ -338,7 +501,10 @@ fn write_variable(x: &mut String, vr: usize, v: &Variable) -> std::fmt::Result {
 }
 
 fn escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
 }
 
 /// A GUID in the usual `{8-4-4-4-12}` form from two FNV-1a hashes of the text.
@@ -346,11 +512,20 @@ fn guid_of(text: &str) -> String {
     let h1 = fnv1a64(text.as_bytes(), 0xcbf2_9ce4_8422_2325);
     let h2 = fnv1a64(text.as_bytes(), 0x6c62_272e_07bb_0142);
     let hex = format!("{h1:016x}{h2:016x}");
-    format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32])
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &hex[0..8],
+        &hex[8..12],
+        &hex[12..16],
+        &hex[16..20],
+        &hex[20..32]
+    )
 }
 
 pub(crate) fn fnv1a64(bytes: &[u8], seed: u64) -> u64 {
-    bytes.iter().fold(seed, |h, &b| (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3))
+    bytes.iter().fold(seed, |h, &b| {
+        (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3)
+    })
 }
 
 /// Declares a model's variables once: an enum whose discriminants are the value references,

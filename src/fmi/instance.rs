@@ -27,13 +27,29 @@ use Mode::*;
 /// Where each function may be called (FMI 2.0.4, section 4.2.4, the Co-Simulation state table).
 pub mod allowed {
     use super::Mode::{self, *};
-    pub const ALIVE: &[Mode] = &[Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error];
+    pub const ALIVE: &[Mode] = &[
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        StepCanceled,
+        Terminated,
+        Error,
+    ];
     pub const SETUP: &[Mode] = &[Instantiated];
     pub const EXIT_INITIALIZATION: &[Mode] = &[InitializationMode];
     pub const TERMINATE: &[Mode] = &[StepComplete, StepFailed];
-    pub const GET: &[Mode] = &[InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error];
+    pub const GET: &[Mode] = &[
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        StepCanceled,
+        Terminated,
+        Error,
+    ];
     pub const SET: &[Mode] = &[Instantiated, InitializationMode, StepComplete];
-    pub const OUTPUT_DERIVATIVES: &[Mode] = &[StepComplete, StepFailed, StepCanceled, Terminated, Error];
+    pub const OUTPUT_DERIVATIVES: &[Mode] =
+        &[StepComplete, StepFailed, StepCanceled, Terminated, Error];
     pub const DO_STEP: &[Mode] = &[StepComplete];
     pub const CANCEL_STEP: &[Mode] = &[]; // StepInProgress only, which never occurs
     pub const STATUS: &[Mode] = &[StepComplete, StepFailed, Terminated];
@@ -91,7 +107,8 @@ impl<M: Model> Instance<M> {
 
     /// Logs an error for `function` and returns fmi2Error; the instance is unchanged.
     pub fn refuse(&self, function: &str, message: &str) -> Refused {
-        self.log.message(Severity::Error, &format!("{function}: {message}"));
+        self.log
+            .message(Severity::Error, &format!("{function}: {message}"));
         fmi2Error
     }
 
@@ -104,11 +121,15 @@ impl<M: Model> Instance<M> {
     /// After a panic inside the model: nothing about this instance can be trusted.
     pub fn fatal(&mut self, function: &str, message: &str) {
         self.mode = Fatal;
-        self.log.message(Severity::Fatal, &format!("{function}: internal error: {message}"));
+        self.log.message(
+            Severity::Fatal,
+            &format!("{function}: internal error: {message}"),
+        );
     }
 
     pub fn discard(&self, function: &str, message: &str) -> fmi2Status {
-        self.log.message(Severity::Discard, &format!("{function}: {message}"));
+        self.log
+            .message(Severity::Discard, &format!("{function}: {message}"));
         fmi2Discard
     }
 
@@ -118,8 +139,18 @@ impl<M: Model> Instance<M> {
             Ok(())
         } else {
             let allowed: Vec<String> = modes.iter().map(|m| format!("{m:?}")).collect();
-            let allowed = if allowed.is_empty() { "no state of this FMU".to_string() } else { allowed.join(", ") };
-            Err(self.refuse(function, &format!("not allowed in state {:?} (allowed in: {allowed})", self.mode)))
+            let allowed = if allowed.is_empty() {
+                "no state of this FMU".to_string()
+            } else {
+                allowed.join(", ")
+            };
+            Err(self.refuse(
+                function,
+                &format!(
+                    "not allowed in state {:?} (allowed in: {allowed})",
+                    self.mode
+                ),
+            ))
         }
     }
 
@@ -130,8 +161,11 @@ impl<M: Model> Instance<M> {
             return Err(self.refuse(F, &format!("startTime = {start} is not a finite number")));
         }
         if let Some(stop) = stop {
-            if !(stop >= start) {
-                return Err(self.refuse(F, &format!("stopTime = {stop} is before startTime = {start}")));
+            if stop.is_nan() || stop < start {
+                return Err(self.refuse(
+                    F,
+                    &format!("stopTime = {stop} is before startTime = {start}"),
+                ));
             }
         }
         self.start_time = start;
@@ -170,7 +204,9 @@ impl<M: Model> Instance<M> {
                 self.dirty = false;
                 Ok(())
             }
-            Err(message) => Err(self.refuse(function, &format!("initialization failed: {message}"))),
+            Err(message) => {
+                Err(self.refuse(function, &format!("initialization failed: {message}")))
+            }
         }
     }
 
@@ -195,7 +231,9 @@ impl<M: Model> Instance<M> {
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), Refused> {
         const F: &str = "fmi2SetDebugLogging";
         self.expect(F, allowed::ALIVE)?;
-        self.log.set_categories(on, categories).map_err(|m| self.refuse(F, &m))
+        self.log
+            .set_categories(on, categories)
+            .map_err(|m| self.refuse(F, &m))
     }
 
     /// Reads variables for fmi2Get{Real,Integer,Boolean,String}; `read` turns each value into
@@ -214,14 +252,24 @@ impl<M: Model> Instance<M> {
             let Some(value) = self.values.get(*vr as usize) else {
                 return Err(self.refuse(
                     function,
-                    &format!("value reference {vr} does not exist (this FMU has 0..{})", variables.len() - 1),
+                    &format!(
+                        "value reference {vr} does not exist (this FMU has 0..{})",
+                        variables.len() - 1
+                    ),
                 ));
             };
             match read(value) {
                 Some(v) => *slot = v,
                 None => {
                     let v = &variables[*vr as usize];
-                    return Err(self.refuse(function, &format!("{} (value reference {vr}) is a {}", v.name, v.start.type_name())));
+                    return Err(self.refuse(
+                        function,
+                        &format!(
+                            "{} (value reference {vr}) is a {}",
+                            v.name,
+                            v.start.type_name()
+                        ),
+                    ));
                 }
             }
         }
@@ -230,9 +278,18 @@ impl<M: Model> Instance<M> {
 
     /// Writes variables for fmi2Set*: every value is checked before any is stored, so a
     /// refused call changes nothing.
-    pub fn set(&mut self, function: &str, vrs: &[fmi2ValueReference], values: Vec<Value>) -> Result<(), Refused> {
+    pub fn set(
+        &mut self,
+        function: &str,
+        vrs: &[fmi2ValueReference],
+        values: Vec<Value>,
+    ) -> Result<(), Refused> {
         self.expect(function, allowed::SET)?;
-        let phase = if self.mode == StepComplete { SetPhase::Running } else { SetPhase::BeforeStart };
+        let phase = if self.mode == StepComplete {
+            SetPhase::Running
+        } else {
+            SetPhase::BeforeStart
+        };
         let variables = M::info().variables;
         for (vr, value) in vrs.iter().zip(&values) {
             if let Err(message) = check_set(variables, *vr, value, phase) {
@@ -251,14 +308,20 @@ impl<M: Model> Instance<M> {
     pub fn do_step(&mut self, current: f64, step: f64) -> Result<(), Refused> {
         const F: &str = "fmi2DoStep";
         self.expect(F, allowed::DO_STEP)?;
-        if !(step > 0.0) || !step.is_finite() {
-            return Err(self.refuse(F, &format!("communicationStepSize = {step}; it must be a finite number > 0")));
+        if !step.is_finite() || step <= 0.0 {
+            return Err(self.refuse(
+                F,
+                &format!("communicationStepSize = {step}; it must be a finite number > 0"),
+            ));
         }
         let tolerance = 1e-9 * self.time.abs().max(1.0);
         if !current.is_finite() || (current - self.time).abs() > tolerance {
             return Err(self.refuse(
                 F,
-                &format!("currentCommunicationPoint = {current} is not this FMU's time {}", self.time),
+                &format!(
+                    "currentCommunicationPoint = {current} is not this FMU's time {}",
+                    self.time
+                ),
             ));
         }
         match self.model.do_step(current, step, &mut self.values) {
@@ -266,12 +329,20 @@ impl<M: Model> Instance<M> {
                 self.time = current + step;
                 Ok(())
             }
-            Err(message) => Err(self.fail(F, &format!("step from t = {current} s failed: {message}"))),
+            Err(message) => {
+                Err(self.fail(F, &format!("step from t = {current} s failed: {message}")))
+            }
         }
     }
 
     pub fn snapshot(&self) -> Snapshot<M> {
-        Snapshot { mode: self.mode, time: self.time, values: self.values.clone(), dirty: self.dirty, model: self.model.clone() }
+        Snapshot {
+            mode: self.mode,
+            time: self.time,
+            values: self.values.clone(),
+            dirty: self.dirty,
+            model: self.model.clone(),
+        }
     }
 
     pub fn restore(&mut self, snapshot: &Snapshot<M>) {
@@ -324,7 +395,10 @@ impl<M: Model> Instance<M> {
         let dirty = r.bool()?;
         let count = r.u32()? as usize;
         if count != info.variables.len() {
-            return Err(format!("the state has {count} variables; this FMU has {}", info.variables.len()));
+            return Err(format!(
+                "the state has {count} variables; this FMU has {}",
+                info.variables.len()
+            ));
         }
         let mut items = Vec::with_capacity(count);
         for v in info.variables {
@@ -333,9 +407,16 @@ impl<M: Model> Instance<M> {
                 (1, Start::Integer(_)) => Value::Integer(r.i32()?),
                 (2, Start::Boolean(_)) => Value::Boolean(r.bool()?),
                 (3, Start::String(_)) => Value::String(
-                    std::ffi::CString::new(r.bytes()?).map_err(|_| format!("{} holds a NUL byte", v.name))?,
+                    std::ffi::CString::new(r.bytes()?)
+                        .map_err(|_| format!("{} holds a NUL byte", v.name))?,
                 ),
-                (tag, _) => return Err(format!("{} has type tag {tag}, which is not a {}", v.name, v.start.type_name())),
+                (tag, _) => {
+                    return Err(format!(
+                        "{} has type tag {tag}, which is not a {}",
+                        v.name,
+                        v.start.type_name()
+                    ))
+                }
             };
             items.push(value);
         }
@@ -347,7 +428,13 @@ impl<M: Model> Instance<M> {
         if !model_reader.is_empty() || !r.is_empty() {
             return Err("the state has trailing bytes".into());
         }
-        Ok(Snapshot { mode, time, values, dirty, model })
+        Ok(Snapshot {
+            mode,
+            time,
+            values,
+            dirty,
+            model,
+        })
     }
 }
 
@@ -356,8 +443,16 @@ fn mode_code(mode: Mode) -> u8 {
 }
 
 fn mode_from_code(code: u8) -> Result<Mode, String> {
-    [Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error]
-        .into_iter()
-        .find(|m| *m as u8 == code)
-        .ok_or_else(|| format!("invalid instance state code {code}"))
+    [
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        StepCanceled,
+        Terminated,
+        Error,
+    ]
+    .into_iter()
+    .find(|m| *m as u8 == code)
+    .ok_or_else(|| format!("invalid instance state code {code}"))
 }

@@ -46,10 +46,20 @@ impl Log {
     /// With `logging_on` every category is on; without, only the messages that explain a
     /// status other than fmi2OK (warnings, discards, errors), so that an error never comes
     /// without its reason.
-    pub fn new(callback: fmi2CallbackLogger, environment: fmi2ComponentEnvironment, instance_name: &str, logging_on: bool) -> Self {
+    pub fn new(
+        callback: fmi2CallbackLogger,
+        environment: fmi2ComponentEnvironment,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Self {
         let mut enabled = [true; LOG_CATEGORIES.len()];
         enabled[Severity::Event.category_index()] = logging_on;
-        Log { callback, environment, instance_name: to_c_string(instance_name), enabled }
+        Log {
+            callback,
+            environment,
+            instance_name: to_c_string(instance_name),
+            enabled,
+        }
     }
 
     /// A log that goes nowhere (for tests and tools that use a model directly).
@@ -73,7 +83,10 @@ impl Log {
                 Some(i) => indices.push(i),
                 None => {
                     let known: Vec<&str> = LOG_CATEGORIES.iter().map(|(c, _)| *c).collect();
-                    return Err(format!("unknown log category \"{name}\"; the categories are {}", known.join(", ")));
+                    return Err(format!(
+                        "unknown log category \"{name}\"; the categories are {}",
+                        known.join(", ")
+                    ));
                 }
             }
         }

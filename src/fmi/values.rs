@@ -84,19 +84,28 @@ impl Values {
     pub fn integer(&self, vr: impl Into<u32>) -> i32 {
         match self.items[vr.into() as usize] {
             Value::Integer(i) => i,
-            ref other => panic!("model bug: variable is a {}, not an Integer", other.type_name()),
+            ref other => panic!(
+                "model bug: variable is a {}, not an Integer",
+                other.type_name()
+            ),
         }
     }
     pub fn boolean(&self, vr: impl Into<u32>) -> bool {
         match self.items[vr.into() as usize] {
             Value::Boolean(b) => b,
-            ref other => panic!("model bug: variable is a {}, not a Boolean", other.type_name()),
+            ref other => panic!(
+                "model bug: variable is a {}, not a Boolean",
+                other.type_name()
+            ),
         }
     }
     pub fn string(&self, vr: impl Into<u32>) -> &str {
         match &self.items[vr.into() as usize] {
             Value::String(s) => s.to_str().unwrap_or(""),
-            other => panic!("model bug: variable is a {}, not a String", other.type_name()),
+            other => panic!(
+                "model bug: variable is a {}, not a String",
+                other.type_name()
+            ),
         }
     }
 
@@ -113,7 +122,12 @@ impl Values {
 
 /// Whether `value` may be written to variable `vr` now; the message names the variable, what
 /// is wrong and what would be right.
-pub fn check_set(variables: &[Variable], vr: u32, value: &Value, phase: SetPhase) -> Result<(), String> {
+pub fn check_set(
+    variables: &[Variable],
+    vr: u32,
+    value: &Value,
+    phase: SetPhase,
+) -> Result<(), String> {
     let Some(v) = variables.get(vr as usize) else {
         return Err(format!(
             "value reference {vr} does not exist (this FMU has value references 0..{})",
@@ -122,11 +136,18 @@ pub fn check_set(variables: &[Variable], vr: u32, value: &Value, phase: SetPhase
     };
     let declared = v.start.type_name();
     if declared != value.type_name() {
-        return Err(format!("{} (value reference {vr}) is a {declared}, not a {}", v.name, value.type_name()));
+        return Err(format!(
+            "{} (value reference {vr}) is a {declared}, not a {}",
+            v.name,
+            value.type_name()
+        ));
     }
     match (v.causality, v.variability, phase) {
         (Causality::Output | Causality::CalculatedParameter | Causality::Local, _, _) => {
-            return Err(format!("{} is computed by the FMU ({:?}); it cannot be set", v.name, v.causality));
+            return Err(format!(
+                "{} is computed by the FMU ({:?}); it cannot be set",
+                v.name, v.causality
+            ));
         }
         (Causality::Parameter, Variability::Fixed | Variability::Constant, SetPhase::Running) => {
             return Err(format!(
@@ -137,15 +158,21 @@ pub fn check_set(variables: &[Variable], vr: u32, value: &Value, phase: SetPhase
         _ => {}
     }
     match *value {
-        Value::Real(r) if !r.is_finite() => {
-            Err(format!("{} = {r} is not a finite number; valid range {}", v.name, v.range_text()))
-        }
-        Value::Real(r) if r < v.min || r > v.max => {
-            Err(format!("{} = {r} is outside its valid range {}", v.name, v.range_text()))
-        }
-        Value::Integer(i) if (i as f64) < v.min || (i as f64) > v.max => {
-            Err(format!("{} = {i} is outside its valid range {}", v.name, v.range_text()))
-        }
+        Value::Real(r) if !r.is_finite() => Err(format!(
+            "{} = {r} is not a finite number; valid range {}",
+            v.name,
+            v.range_text()
+        )),
+        Value::Real(r) if r < v.min || r > v.max => Err(format!(
+            "{} = {r} is outside its valid range {}",
+            v.name,
+            v.range_text()
+        )),
+        Value::Integer(i) if (i as f64) < v.min || (i as f64) > v.max => Err(format!(
+            "{} = {i} is outside its valid range {}",
+            v.name,
+            v.range_text()
+        )),
         _ => Ok(()),
     }
 }

@@ -43,7 +43,7 @@ impl Euler {
         UnitQuaternion::new_unchecked(q)
     }
 
-    /// The angles of a body-to-NED attitude: `phi, psi` in [-π, π], `theta` in [-π/2, π/2].
+    /// The angles of a body-to-NED attitude: `phi, psi` in (-π, π], `theta` in [-π/2, π/2].
     ///
     /// At `theta = ±90°` only `psi ∓ phi` is defined; there `phi = 0` and `psi` carries it.
     ///
@@ -73,12 +73,12 @@ impl Euler {
     }
 }
 
-/// An angle in (-2π, 2π) brought into [-π, π].
+/// An angle in [-2π, 2π] brought into (-π, π].
 #[inline]
 fn wrap_pi(angle: f64) -> f64 {
     if angle > PI {
         angle - 2.0 * PI
-    } else if angle < -PI {
+    } else if angle <= -PI {
         angle + 2.0 * PI
     } else {
         angle
@@ -161,14 +161,15 @@ mod tests {
                 assert!(e.to_quaternion().angle_to(&q) < 1e-12, "{e:?}");
             }
         }
-        // just past the pole (rounding), the asin argument is clamped, not NaN
-        let q = UnitQuaternion::new_normalize(Quaternion::new(
-            0.7071067811865476,
-            0.0,
-            0.7071067811865476,
-            0.0,
-        ));
-        assert!(Euler::from_quaternion(&q).theta.is_finite());
+        // near the pole the angles stay accurate (no asin of a number next to 1)
+        for &delta in &[1e-9, 1e-7, 1e-5] {
+            for &sign in &[1.0, -1.0] {
+                let e = Euler::new(0.4, sign * (FRAC_PI_2 - delta), -1.3);
+                let back = Euler::from_quaternion(&e.to_quaternion());
+                assert!((back.theta - e.theta).abs() < 1e-15, "{back:?}");
+                assert!(back.to_quaternion().angle_to(&e.to_quaternion()) < 1e-14);
+            }
+        }
     }
 
     #[test]

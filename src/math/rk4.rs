@@ -51,7 +51,10 @@ mod tests {
             (x.0 - (-1.0f64).exp()).abs()
         };
         let ratio = error(0.1) / error(0.05);
-        assert!((ratio - 16.0).abs() < 1.0, "error ratio {ratio}, expected 16 for 4th order");
+        assert!(
+            (ratio - 16.0).abs() < 1.0,
+            "error ratio {ratio}, expected 16 for 4th order"
+        );
     }
 
     #[test]

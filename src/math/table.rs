@@ -81,8 +81,10 @@ impl Axis {
         match self.spacing {
             Spacing::Uniform { first, inv_step } => {
                 let s = (x - first) * inv_step;
-                // f64::max/min drop a NaN operand, so a NaN `s` lands on segment 0.
-                let index = s.floor().max(0.0).min(last as f64) as usize;
+                // The cast truncates, which is the floor for s >= 0, and saturates negative
+                // and NaN values to 0: segment 0 is where those belong anyway. (Cheaper than
+                // f64::floor, a library call on baseline x86-64.)
+                let index = (s as usize).min(last);
                 Segment {
                     index,
                     frac: s - index as f64,

@@ -9,19 +9,56 @@ use std::sync::Mutex;
 
 use flightfmu::fmi::ffi::*;
 
-type Instantiate = unsafe extern "C" fn(fmi2String, fmi2Type, fmi2String, fmi2String, *const fmi2CallbackFunctions, fmi2Boolean, fmi2Boolean) -> fmi2Component;
+type Instantiate = unsafe extern "C" fn(
+    fmi2String,
+    fmi2Type,
+    fmi2String,
+    fmi2String,
+    *const fmi2CallbackFunctions,
+    fmi2Boolean,
+    fmi2Boolean,
+) -> fmi2Component;
 type Status0 = unsafe extern "C" fn(fmi2Component) -> fmi2Status;
-type Setup = unsafe extern "C" fn(fmi2Component, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean, fmi2Real) -> fmi2Status;
-type GetReal = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Real) -> fmi2Status;
-type SetReal = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Real) -> fmi2Status;
-type GetInt = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Integer) -> fmi2Status;
-type SetInt = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Integer) -> fmi2Status;
+type Setup = unsafe extern "C" fn(
+    fmi2Component,
+    fmi2Boolean,
+    fmi2Real,
+    fmi2Real,
+    fmi2Boolean,
+    fmi2Real,
+) -> fmi2Status;
+type GetReal = unsafe extern "C" fn(
+    fmi2Component,
+    *const fmi2ValueReference,
+    usize,
+    *mut fmi2Real,
+) -> fmi2Status;
+type SetReal = unsafe extern "C" fn(
+    fmi2Component,
+    *const fmi2ValueReference,
+    usize,
+    *const fmi2Real,
+) -> fmi2Status;
+type GetInt = unsafe extern "C" fn(
+    fmi2Component,
+    *const fmi2ValueReference,
+    usize,
+    *mut fmi2Integer,
+) -> fmi2Status;
+type SetInt = unsafe extern "C" fn(
+    fmi2Component,
+    *const fmi2ValueReference,
+    usize,
+    *const fmi2Integer,
+) -> fmi2Status;
 type DoStep = unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status;
 type GetState = unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status;
 type SetState = unsafe extern "C" fn(fmi2Component, fmi2FMUstate) -> fmi2Status;
 type StateSize = unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut usize) -> fmi2Status;
-type Serialize = unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut fmi2Byte, usize) -> fmi2Status;
-type Deserialize = unsafe extern "C" fn(fmi2Component, *const fmi2Byte, usize, *mut fmi2FMUstate) -> fmi2Status;
+type Serialize =
+    unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut fmi2Byte, usize) -> fmi2Status;
+type Deserialize =
+    unsafe extern "C" fn(fmi2Component, *const fmi2Byte, usize, *mut fmi2FMUstate) -> fmi2Status;
 type RealStatus = unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Real) -> fmi2Status;
 type Free = unsafe extern "C" fn(fmi2Component);
 
@@ -55,8 +92,14 @@ pub struct Fmu {
 }
 
 pub fn dist_fmu(identifier: &str) -> PathBuf {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("dist").join(format!("{identifier}.fmu"));
-    assert!(path.exists(), "{} is missing: run `cargo xtask dist` (or `cargo xtask test`) first", path.display());
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("dist")
+        .join(format!("{identifier}.fmu"));
+    assert!(
+        path.exists(),
+        "{} is missing: run `cargo xtask dist` (or `cargo xtask test`) first",
+        path.display()
+    );
     path
 }
 
@@ -71,11 +114,12 @@ impl Fmu {
     pub fn load(identifier: &str, unpack_as: &str) -> Fmu {
         let archive = std::fs::File::open(dist_fmu(identifier)).unwrap();
         let mut zip = zip::ZipArchive::new(archive).unwrap();
-        let dir = std::env::temp_dir().join(format!("flightfmu-test-{}-{unpack_as}", std::process::id()));
+        let dir =
+            std::env::temp_dir().join(format!("flightfmu-test-{}-{unpack_as}", std::process::id()));
         let _ = std::fs::remove_dir_all(&dir);
         for i in 0..zip.len() {
             let mut entry = zip.by_index(i).unwrap();
-            let path = dir.join(entry.name());
+            let path = dir.join(entry.name().unwrap().as_ref());
             std::fs::create_dir_all(path.parent().unwrap()).unwrap();
             let mut bytes = Vec::new();
             entry.read_to_end(&mut bytes).unwrap();
@@ -86,7 +130,12 @@ impl Fmu {
         let variables = xml
             .split("<ScalarVariable")
             .skip(1)
-            .map(|e| (attribute(e, "name").unwrap().to_string(), attribute(e, "valueReference").unwrap().parse().unwrap()))
+            .map(|e| {
+                (
+                    attribute(e, "name").unwrap().to_string(),
+                    attribute(e, "valueReference").unwrap().parse().unwrap(),
+                )
+            })
             .collect();
         let binary = dir.join(format!("binaries/linux64/{identifier}.so"));
         unsafe {
@@ -127,15 +176,25 @@ impl Fmu {
     }
 
     pub fn vr(&self, name: &str) -> u32 {
-        self.variables.iter().find(|(n, _)| n == name).unwrap_or_else(|| panic!("no variable {name}")).1
+        self.variables
+            .iter()
+            .find(|(n, _)| n == name)
+            .unwrap_or_else(|| panic!("no variable {name}"))
+            .1
     }
 
     pub fn instantiate(&self, name: &str) -> Instance<'_> {
-        self.instantiate_with(name, fmi2CoSimulation, &self.guid).expect("fmi2Instantiate returned NULL")
+        self.instantiate_with(name, fmi2CoSimulation, &self.guid)
+            .expect("fmi2Instantiate returned NULL")
     }
 
     /// Instantiates with the given type and GUID; `Err` holds the logged messages.
-    pub fn instantiate_with(&self, name: &str, fmu_type: fmi2Type, guid: &str) -> Result<Instance<'_>, Vec<String>> {
+    pub fn instantiate_with(
+        &self,
+        name: &str,
+        fmu_type: fmi2Type,
+        guid: &str,
+    ) -> Result<Instance<'_>, Vec<String>> {
         let messages = Box::new(Mutex::new(Vec::new()));
         let callbacks = Box::new(fmi2CallbackFunctions {
             logger: Some(unsafe { std::mem::transmute::<Logger6, VariadicLogger>(logger) }),
@@ -144,28 +203,75 @@ impl Fmu {
             stepFinished: None,
             componentEnvironment: &*messages as *const Mutex<Vec<String>> as *mut c_void,
         });
-        let (name, guid, resources) = (CString::new(name).unwrap(), CString::new(guid).unwrap(), CString::new("file:///tmp").unwrap());
-        let c = unsafe { (self.instantiate)(name.as_ptr(), fmu_type, guid.as_ptr(), resources.as_ptr(), &*callbacks, 0, 0) };
+        let (name, guid, resources) = (
+            CString::new(name).unwrap(),
+            CString::new(guid).unwrap(),
+            CString::new("file:///tmp").unwrap(),
+        );
+        let c = unsafe {
+            (self.instantiate)(
+                name.as_ptr(),
+                fmu_type,
+                guid.as_ptr(),
+                resources.as_ptr(),
+                &*callbacks,
+                0,
+                0,
+            )
+        };
         if c.is_null() {
             return Err(messages.into_inner().unwrap());
         }
-        Ok(Instance { fmu: self, c, messages, _callbacks: callbacks, time: 0.0 })
+        Ok(Instance {
+            fmu: self,
+            c,
+            messages,
+            _callbacks: callbacks,
+            time: 0.0,
+        })
     }
 }
 
-type VariadicLogger = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...);
-type Logger6 = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, *const c_char);
+type VariadicLogger = unsafe extern "C" fn(
+    fmi2ComponentEnvironment,
+    fmi2String,
+    fmi2Status,
+    fmi2String,
+    fmi2String,
+    ...
+);
+type Logger6 = unsafe extern "C" fn(
+    fmi2ComponentEnvironment,
+    fmi2String,
+    fmi2Status,
+    fmi2String,
+    fmi2String,
+    *const c_char,
+);
 
 /// The FMU always logs with the format "%s" and the message as its one argument, so a
 /// function taking that argument as a sixth parameter receives it (x86-64 System V passes
 /// variadic and fixed integer arguments alike).
-unsafe extern "C" fn logger(env: fmi2ComponentEnvironment, _name: fmi2String, status: fmi2Status, category: fmi2String, format: fmi2String, arg: *const c_char) {
+unsafe extern "C" fn logger(
+    env: fmi2ComponentEnvironment,
+    _name: fmi2String,
+    status: fmi2Status,
+    category: fmi2String,
+    format: fmi2String,
+    arg: *const c_char,
+) {
     let messages = &*(env as *const Mutex<Vec<String>>);
     let format = CStr::from_ptr(format).to_string_lossy();
-    assert_eq!(format, "%s", "messages must be passed as data, not as the format");
+    assert_eq!(
+        format, "%s",
+        "messages must be passed as data, not as the format"
+    );
     let text = CStr::from_ptr(arg).to_string_lossy();
     let category = CStr::from_ptr(category).to_string_lossy();
-    messages.lock().unwrap().push(format!("[{status}] {category}: {text}"));
+    messages
+        .lock()
+        .unwrap()
+        .push(format!("[{status}] {category}: {text}"));
 }
 
 pub struct Instance<'a> {
@@ -211,10 +317,20 @@ impl<'a> Instance<'a> {
         assert_eq!(self.setup(0.0), fmi2OK);
         assert_eq!(self.enter_init(), fmi2OK);
         for (name, value) in parameters {
-            assert_eq!(self.set_real(name, *value), fmi2OK, "{name}: {}", self.last_message());
+            assert_eq!(
+                self.set_real(name, *value),
+                fmi2OK,
+                "{name}: {}",
+                self.last_message()
+            );
         }
         for (name, value) in integers {
-            assert_eq!(self.set_integer(name, *value), fmi2OK, "{name}: {}", self.last_message());
+            assert_eq!(
+                self.set_integer(name, *value),
+                fmi2OK,
+                "{name}: {}",
+                self.last_message()
+            );
         }
         assert_eq!(self.exit_init(), fmi2OK, "{:?}", self.messages());
     }
@@ -230,7 +346,10 @@ impl<'a> Instance<'a> {
     }
     pub fn get_many(&self, vrs: &[u32]) -> Vec<f64> {
         let mut out = vec![0.0; vrs.len()];
-        assert_eq!(unsafe { (self.fmu.get_real)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) }, fmi2OK);
+        assert_eq!(
+            unsafe { (self.fmu.get_real)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) },
+            fmi2OK
+        );
         out
     }
     pub fn set_real(&self, name: &str, value: f64) -> fmi2Status {
@@ -263,12 +382,21 @@ impl<'a> Instance<'a> {
     /// One step from the current time; panics unless fmi2OK.
     pub fn step(&mut self, h: f64) {
         let status = self.do_step_at(self.time, h);
-        assert_eq!(status, fmi2OK, "fmi2DoStep at {}: {}", self.time, self.last_message());
+        assert_eq!(
+            status,
+            fmi2OK,
+            "fmi2DoStep at {}: {}",
+            self.time,
+            self.last_message()
+        );
         self.time += h;
     }
     pub fn last_successful_time(&self) -> f64 {
         let mut t = f64::NAN;
-        assert_eq!(unsafe { (self.fmu.real_status)(self.c, fmi2LastSuccessfulTime, &mut t) }, fmi2OK);
+        assert_eq!(
+            unsafe { (self.fmu.real_status)(self.c, fmi2LastSuccessfulTime, &mut t) },
+            fmi2OK
+        );
         t
     }
     pub fn get_state(&self) -> fmi2FMUstate {
@@ -285,15 +413,28 @@ impl<'a> Instance<'a> {
     }
     pub fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
         let mut size = 0usize;
-        assert_eq!(unsafe { (self.fmu.state_size)(self.c, s, &mut size) }, fmi2OK);
+        assert_eq!(
+            unsafe { (self.fmu.state_size)(self.c, s, &mut size) },
+            fmi2OK
+        );
         let mut bytes = vec![0u8; size];
-        assert_eq!(unsafe { (self.fmu.serialize)(self.c, s, bytes.as_mut_ptr() as *mut fmi2Byte, size) }, fmi2OK);
+        assert_eq!(
+            unsafe { (self.fmu.serialize)(self.c, s, bytes.as_mut_ptr() as *mut fmi2Byte, size) },
+            fmi2OK
+        );
         bytes
     }
     pub fn deserialize(&self, bytes: &[u8]) -> Result<fmi2FMUstate, fmi2Status> {
         let mut s: fmi2FMUstate = std::ptr::null_mut();
-        match unsafe { (self.fmu.deserialize)(self.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s) } {
-            fmi2OK => Ok(s),
+        match unsafe {
+            (self.fmu.deserialize)(
+                self.c,
+                bytes.as_ptr() as *const fmi2Byte,
+                bytes.len(),
+                &mut s,
+            )
+        } {
+            status if status == fmi2OK => Ok(s),
             status => Err(status),
         }
     }

@@ -20,7 +20,9 @@ fn main() -> ExitCode {
         Some("dist") => package::dist(&root).map(|_| ()),
         Some("demo") => demo(&root),
         Some("test") => test(&root),
-        Some("bench") => run(Command::new(cargo()).current_dir(&root).args(["bench", "--bench", "f16"])),
+        Some("bench") => run(Command::new(cargo())
+            .current_dir(&root)
+            .args(["bench", "--bench", "f16"])),
         _ => {
             eprintln!("usage: cargo xtask <dist | demo | test | bench>");
             return ExitCode::from(2);
@@ -38,19 +40,37 @@ fn main() -> ExitCode {
 fn demo(root: &Path) -> Result<(), String> {
     let python = python::environment(root)?;
     let fmus = package::dist(root)?;
-    println!("built {}", fmus.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", "));
-    run(Command::new(&python).current_dir(root).args(["python/demo_f16.py", "--dist", "dist", "--out", "out"]))
+    println!(
+        "built {}",
+        fmus.iter()
+            .map(|p| p.display().to_string())
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    run(Command::new(&python).current_dir(root).args([
+        "python/demo_f16.py",
+        "--dist",
+        "dist",
+        "--out",
+        "out",
+    ]))
 }
 
 fn test(root: &Path) -> Result<(), String> {
     let python = python::environment(root)?;
     package::dist(root)?;
-    run(Command::new(cargo()).current_dir(root).args(["test", "--workspace", "--release"]))?;
-    run(Command::new(&python).current_dir(root).args(["-m", "pytest", "-q", "python/tests"]))
+    run(Command::new(cargo())
+        .current_dir(root)
+        .args(["test", "--workspace", "--release"]))?;
+    run(Command::new(&python)
+        .current_dir(root)
+        .args(["-m", "pytest", "-q", "python/tests"]))
 }
 
 pub fn run(command: &mut Command) -> Result<(), String> {
-    let status = command.status().map_err(|e| format!("cannot run {command:?}: {e}"))?;
+    let status = command
+        .status()
+        .map_err(|e| format!("cannot run {command:?}: {e}"))?;
     if status.success() {
         Ok(())
     } else {
@@ -63,5 +83,8 @@ pub fn cargo() -> String {
 }
 
 fn project_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask lives in the project root").to_path_buf()
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("xtask lives in the project root")
+        .to_path_buf()
 }

@@ -26,7 +26,9 @@ const FMUS: &[Fmu] = &[Fmu {
 /// Builds every FMU into `dist/`; returns their paths.
 pub fn dist(root: &Path) -> Result<Vec<PathBuf>, String> {
     let mut build = Command::new(cargo());
-    build.current_dir(root).args(["build", "--release", "--quiet"]);
+    build
+        .current_dir(root)
+        .args(["build", "--release", "--quiet"]);
     for fmu in FMUS {
         build.args(["-p", fmu.package]);
     }
@@ -40,12 +42,14 @@ fn package(root: &Path, fmu: &Fmu, dist: &Path) -> Result<PathBuf, String> {
     let id = fmu.info.identifier;
     let library = root.join("target/release").join(format!("lib{id}.so"));
     let binary = std::fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
-    let template = std::fs::read_to_string(root.join(fmu.documentation)).map_err(|e| format!("{}: {e}", fmu.documentation))?;
+    let template = std::fs::read_to_string(root.join(fmu.documentation))
+        .map_err(|e| format!("{}: {e}", fmu.documentation))?;
     let documentation = template.replace("<!-- VARIABLES -->", &variables_table(fmu.info));
     let path = dist.join(format!("{id}.fmu"));
     let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
-    let options = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+    let options = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated);
     let description = fmu.info.model_description_xml();
     let entries: [(String, &[u8]); 3] = [
         ("modelDescription.xml".into(), description.as_bytes()),
@@ -53,7 +57,8 @@ fn package(root: &Path, fmu: &Fmu, dist: &Path) -> Result<PathBuf, String> {
         ("documentation/index.html".into(), documentation.as_bytes()),
     ];
     for (name, bytes) in entries {
-        zip.start_file(name.as_str(), options).map_err(|e| e.to_string())?;
+        zip.start_file(name.as_str(), options)
+            .map_err(|e| e.to_string())?;
         zip.write_all(bytes).map_err(|e| e.to_string())?;
     }
     zip.finish().map_err(|e| e.to_string())?;
@@ -68,12 +73,19 @@ fn variables_table(info: &ModelInfo) -> String {
     for v in info.variables {
         let start = match v.start {
             _ if !v.has_start() => String::new(),
-            Start::Real(r) => format!("{r:.6}").trim_end_matches('0').trim_end_matches('.').to_string(),
+            Start::Real(r) => format!("{r:.6}")
+                .trim_end_matches('0')
+                .trim_end_matches('.')
+                .to_string(),
             Start::Integer(i) => i.to_string(),
             Start::Boolean(b) => b.to_string(),
             Start::String(s) => format!("\"{s}\""),
         };
-        let range = if v.min.is_finite() || v.max.is_finite() { v.range_text() } else { String::new() };
+        let range = if v.min.is_finite() || v.max.is_finite() {
+            v.range_text()
+        } else {
+            String::new()
+        };
         let causality = match v.causality {
             Causality::Parameter => "parameter",
             Causality::CalculatedParameter => "calculated parameter",

@@ -8,8 +8,8 @@ use nalgebra::Vector3;
 
 use super::data::{
     ABS_BETA_DEG, AILERON_NORM_DEG, ALPHA_DEG, BETA_DEG, CL, CLP, CLR, CM, CMQ, CN, CNP, CNR, CX,
-    CXQ, CYP, CYR, CZQ, CZ_ALPHA, CZ_BETA_SCALE_DEG, DLDA, DLDR, DNDA, DNDR, ELEVATOR_DEG,
-    RTOD, RUDDER_NORM_DEG,
+    CXQ, CYP, CYR, CZQ, CZ_ALPHA, CZ_BETA_SCALE_DEG, DLDA, DLDR, DNDA, DNDR, ELEVATOR_DEG, RTOD,
+    RUDDER_NORM_DEG,
 };
 use super::dynamics::{Airframe, Controls};
 use crate::math::table::Segment;
@@ -105,7 +105,13 @@ fn static_coefficients(t: &TableInputs) -> Coefficients {
 
 /// Adds the rate damping: pitch rate scaled by cbar/2vt, roll and yaw rates by b/2vt.
 #[inline]
-fn add_rate_damping(c: &mut Coefficients, alpha: Segment, omega: &Vector3<f64>, vt: f64, af: &Airframe) {
+fn add_rate_damping(
+    c: &mut Coefficients,
+    alpha: Segment,
+    omega: &Vector3<f64>,
+    vt: f64,
+    af: &Airframe,
+) {
     let (p, q, r) = (omega.x, omega.y, omega.z);
     let half_over_vt = 0.5 / vt;
     let q_hat = af.cbar * q * half_over_vt;
@@ -160,7 +166,9 @@ mod tests {
         for axis in twos {
             assert_eq!(**axis, ALPHA_DEG);
         }
-        for t in [&CZ_ALPHA, &CXQ, &CYR, &CYP, &CZQ, &CLR, &CLP, &CMQ, &CNR, &CNP] {
+        for t in [
+            &CZ_ALPHA, &CXQ, &CYR, &CYP, &CZQ, &CLR, &CLP, &CMQ, &CNR, &CNP,
+        ] {
             assert_eq!(*t.axis(), ALPHA_DEG);
         }
         assert_eq!(*data::CX.rows(), ELEVATOR_DEG);
@@ -176,7 +184,14 @@ mod tests {
     fn static_coefficients_at_a_grid_point_read_the_tables() {
         let af = Airframe::new(data::XCGR);
         // alpha 10°, beta 0: no sideslip terms; no rates: no damping; xcg = xcgr: no shift.
-        let c = coefficients(deg(10.0), 0.0, &controls(-12.0, 0.0, 0.0), &Vector3::zeros(), 150.0, &af);
+        let c = coefficients(
+            deg(10.0),
+            0.0,
+            &controls(-12.0, 0.0, 0.0),
+            &Vector3::zeros(),
+            150.0,
+            &af,
+        );
         assert!((c.cx - 0.016).abs() < 1e-12);
         assert!((c.cz - (-0.731 + 0.19 * 12.0 / 25.0)).abs() < 1e-12);
         assert!((c.cm - 0.110).abs() < 1e-12);
@@ -186,7 +201,14 @@ mod tests {
     #[test]
     fn side_force_normalises_the_aileron_by_twenty_degrees() {
         let af = Airframe::new(data::XCGR);
-        let c = coefficients(0.0, deg(-4.0), &controls(0.0, 10.0, 15.0), &Vector3::zeros(), 150.0, &af);
+        let c = coefficients(
+            0.0,
+            deg(-4.0),
+            &controls(0.0, 10.0, 15.0),
+            &Vector3::zeros(),
+            150.0,
+            &af,
+        );
         assert!((c.cy - (0.08 + 0.021 * 0.5 + 0.086 * 0.5)).abs() < 1e-12);
     }
 
@@ -194,7 +216,16 @@ mod tests {
     fn roll_and_yaw_tables_are_odd_in_beta_but_control_terms_use_signed_beta() {
         let af = Airframe::new(data::XCGR);
         let (alpha, b) = (deg(15.0), 10.0);
-        let at = |beta: f64, ail: f64| coefficients(alpha, deg(beta), &controls(0.0, ail, 0.0), &Vector3::zeros(), 150.0, &af);
+        let at = |beta: f64, ail: f64| {
+            coefficients(
+                alpha,
+                deg(beta),
+                &controls(0.0, ail, 0.0),
+                &Vector3::zeros(),
+                150.0,
+                &af,
+            )
+        };
         assert!((at(b, 0.0).cl - -0.034).abs() < 1e-12);
         assert!((at(-b, 0.0).cl - 0.034).abs() < 1e-12);
         assert!((at(b, 0.0).cn - 0.039).abs() < 1e-12);
@@ -208,7 +239,14 @@ mod tests {
     fn cz_beta_term_uses_fifty_seven_point_three() {
         let af = Airframe::new(data::XCGR);
         let beta_deg: f64 = 20.0;
-        let c = coefficients(deg(5.0), deg(beta_deg), &controls(0.0, 0.0, 0.0), &Vector3::zeros(), 150.0, &af);
+        let c = coefficients(
+            deg(5.0),
+            deg(beta_deg),
+            &controls(0.0, 0.0, 0.0),
+            &Vector3::zeros(),
+            150.0,
+            &af,
+        );
         let expected = -0.416 * (1.0 - (beta_deg / 57.3).powi(2));
         assert!((c.cz - expected).abs() < 1e-12);
     }

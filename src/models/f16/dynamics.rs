@@ -173,13 +173,14 @@ pub fn body_velocity(vt: f64, alpha: f64, beta: f64) -> Vector3<f64> {
 }
 
 /// Airspeed, angle of attack and sideslip `(vt, alpha, beta)` of a body-axis air velocity.
-/// At `vt = 0` alpha is 0 and beta NaN.
+/// At `vt = 0` all three are 0 (and the aerodynamics, which divide by vt, NaN).
 #[inline]
 pub fn wind_axis_angles(v_air: &Vector3<f64>) -> (f64, f64, f64) {
-    let vt = v_air.norm();
+    let uw = (v_air.x * v_air.x + v_air.z * v_air.z).sqrt();
+    let vt = (uw * uw + v_air.y * v_air.y).sqrt();
     let alpha = v_air.z.atan2(v_air.x);
-    // Rounding can put |v| a hair above vt.
-    let beta = (v_air.y / vt).clamp(-1.0, 1.0).asin();
+    // beta = asin(v / vt), as an atan2: no domain to leave by rounding, and cheaper here.
+    let beta = v_air.y.atan2(uw);
     (vt, alpha, beta)
 }
 
@@ -224,7 +225,8 @@ pub fn evaluate(x: &State, u: &Controls, wind_ned: &Vector3<f64>, af: &Airframe)
     let thrust = thrust(x.power, altitude, mach);
 
     let qbar_s = qbar * af.s;
-    let specific_force = Vector3::new(qbar_s * c.cx + thrust, qbar_s * c.cy, qbar_s * c.cz) / af.mass;
+    let specific_force =
+        Vector3::new(qbar_s * c.cx + thrust, qbar_s * c.cy, qbar_s * c.cz) / af.mass;
     // Gravity (0, 0, g) in NED, into body axes: g times the last row of the body-to-NED matrix.
     let m = to_ned.matrix();
     let gravity_body = Vector3::new(m[(2, 0)], m[(2, 1)], m[(2, 2)]) * af.g;
@@ -232,7 +234,11 @@ pub fn evaluate(x: &State, u: &Controls, wind_ned: &Vector3<f64>, af: &Airframe)
 
     let omega_dot = angular_acceleration(
         &x.omega,
-        &Vector3::new(qbar_s * af.b * c.cl, qbar_s * af.cbar * c.cm, qbar_s * af.b * c.cn),
+        &Vector3::new(
+            qbar_s * af.b * c.cl,
+            qbar_s * af.cbar * c.cm,
+            qbar_s * af.b * c.cn,
+        ),
         af,
     );
 
@@ -261,7 +267,11 @@ pub fn evaluate(x: &State, u: &Controls, wind_ned: &Vector3<f64>, af: &Airframe)
 /// couples all three axes): body angular acceleration for rates `omega` and aerodynamic
 /// moments `moment` (roll, pitch, yaw, N·m).
 #[inline]
-fn angular_acceleration(omega: &Vector3<f64>, moment: &Vector3<f64>, af: &Airframe) -> Vector3<f64> {
+fn angular_acceleration(
+    omega: &Vector3<f64>,
+    moment: &Vector3<f64>,
+    af: &Airframe,
+) -> Vector3<f64> {
     let (p, q, r) = (omega.x, omega.y, omega.z);
     let (roll, pitch, yaw) = (moment.x, moment.y, moment.z);
     let h = af.heng;
@@ -389,7 +399,11 @@ mod tests {
         let af = Airframe::with_rounded_constants(0.40);
         let d = evaluate(&x, &u, &Vector3::zeros(), &af).derivative;
         let expected = Vector3::new(100.85362578176154, -218.30802337125917, -437.03989909901253);
-        assert!((d.vel_body / FT - expected).amax() < 1e-3, "{}", d.vel_body / FT);
+        assert!(
+            (d.vel_body / FT - expected).amax() < 1e-3,
+            "{}",
+            d.vel_body / FT
+        );
         let v = Vector3::new(430.04466910252364, -99.33466539753061, 234.93447347475765);
         assert!((x.vel_body / FT - v).amax() < 1e-9);
     }
@@ -430,7 +444,9 @@ mod tests {
     fn wind_axis_angles_invert_body_velocity() {
         let v = body_velocity(150.0, 0.3, -0.2);
         let (vt, alpha, beta) = wind_axis_angles(&v);
-        assert!((vt - 150.0).abs() < 1e-12 && (alpha - 0.3).abs() < 1e-15 && (beta + 0.2).abs() < 1e-15);
+        assert!(
+            (vt - 150.0).abs() < 1e-12 && (alpha - 0.3).abs() < 1e-15 && (beta + 0.2).abs() < 1e-15
+        );
     }
 
     #[test]
@@ -461,7 +477,9 @@ mod tests {
             -0.7336124913252067,
             1.5873406547181105e-05,
         ];
-        let ours = [af.c1, af.c2, af.c3, af.c4, af.c5, af.c6, af.c7, af.c8, af.c9];
+        let ours = [
+            af.c1, af.c2, af.c3, af.c4, af.c5, af.c6, af.c7, af.c8, af.c9,
+        ];
         let per_inertia = [false, false, true, true, false, false, true, false, true];
         for ((e, o), scaled) in exact.iter().zip(ours).zip(per_inertia) {
             let o = if scaled { o * SLUG_FT2 } else { o };

@@ -44,12 +44,13 @@ pub fn rtau(dp: f64) -> f64 {
 /// afterburner the lag is 5 1/s.
 #[inline]
 pub fn power_rate(power: f64, commanded: f64) -> f64 {
-    let (target, reciprocal_tau) = match (commanded >= AFTERBURNER_POWER, power >= AFTERBURNER_POWER) {
-        (true, true) => (commanded, 5.0),
-        (true, false) => (60.0, rtau(60.0 - power)),
-        (false, true) => (40.0, 5.0),
-        (false, false) => (commanded, rtau(commanded - power)),
-    };
+    let (target, reciprocal_tau) =
+        match (commanded >= AFTERBURNER_POWER, power >= AFTERBURNER_POWER) {
+            (true, true) => (commanded, 5.0),
+            (true, false) => (60.0, rtau(60.0 - power)),
+            (false, true) => (40.0, 5.0),
+            (false, false) => (commanded, rtau(commanded - power)),
+        };
     reciprocal_tau * (target - power)
 }
 
@@ -108,7 +109,11 @@ mod tests {
         // small demand: rtau 1
         assert!(close(power_rate(20.0, 30.0), 10.0, 1e-12));
         // large demand within the dry range: 45 - 10 = 35 -> rtau 0.64
-        assert!(close(power_rate(10.0, 45.0), (1.9 - 0.036 * 35.0) * 35.0, 1e-12));
+        assert!(close(
+            power_rate(10.0, 45.0),
+            (1.9 - 0.036 * 35.0) * 35.0,
+            1e-12
+        ));
         // decreasing: rtau(negative) = 1
         assert!(close(power_rate(40.0, 10.0), -30.0, 1e-12));
     }
@@ -123,7 +128,11 @@ mod tests {
     #[test]
     fn power_lag_crossing_upward_aims_at_sixty() {
         // command 90 from 30: target 60, dp = 30 -> rtau 0.82
-        assert!(close(power_rate(30.0, 90.0), (1.9 - 0.036 * 30.0) * 30.0, 1e-12));
+        assert!(close(
+            power_rate(30.0, 90.0),
+            (1.9 - 0.036 * 30.0) * 30.0,
+            1e-12
+        ));
         // from 5: dp = 55 -> rtau 0.1
         assert!(close(power_rate(5.0, 90.0), 0.1 * 55.0, 1e-12));
         // command exactly 50 counts as afterburner
@@ -142,7 +151,11 @@ mod tests {
         let lbf = |t: f64| t / LBF;
         // sea level, Mach 0: idle 1060, military 12680, maximum 20000 lbf
         assert!(close(lbf(thrust(0.0, 0.0, 0.0)), 1060.0, 1e-9));
-        assert!(close(lbf(thrust(25.0, 0.0, 0.0)), 1060.0 + 0.5 * (12680.0 - 1060.0), 1e-9));
+        assert!(close(
+            lbf(thrust(25.0, 0.0, 0.0)),
+            1060.0 + 0.5 * (12680.0 - 1060.0),
+            1e-9
+        ));
         assert!(close(lbf(thrust(50.0, 0.0, 0.0)), 12680.0, 1e-9));
         assert!(close(lbf(thrust(100.0, 0.0, 0.0)), 20000.0, 1e-9));
         // orientation: Mach 0.6 row, 10,000 ft column

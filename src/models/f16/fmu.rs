@@ -181,7 +181,11 @@ impl OdeState for PlantState {
 
 impl PlantState {
     fn new(airframe: State, surfaces: Vector3<f64>) -> Self {
-        PlantState { airframe, attitude: *airframe.attitude.quaternion(), surfaces }
+        PlantState {
+            airframe,
+            attitude: *airframe.attitude.quaternion(),
+            surfaces,
+        }
     }
 
     /// Back on the unit sphere after a step.
@@ -239,13 +243,19 @@ impl Config {
 
     fn controls(&self, x: &PlantState, u: &Inputs) -> Controls {
         let d = self.deflections(x, u);
-        Controls { throttle: u.throttle, elevator: d.x, aileron: d.y, rudder: d.z }
+        Controls {
+            throttle: u.throttle,
+            elevator: d.x,
+            aileron: d.y,
+            rudder: d.z,
+        }
     }
 
     /// The plant's derivative: airframe, and servos when they are on.
     fn derivative(&self, x: &PlantState, u: &Inputs) -> PlantDerivative {
         let controls = self.controls(x, u);
-        let mut airframe = dynamics::evaluate(&x.airframe, &controls, &u.wind_ned, &self.airframe).derivative;
+        let mut airframe =
+            dynamics::evaluate(&x.airframe, &controls, &u.wind_ned, &self.airframe).derivative;
         // The kinematics of the raw quaternion: q̇ = ½ q ⊗ ω is linear in q.
         airframe.attitude *= x.attitude.norm();
         let surfaces = if self.actuators {
@@ -262,8 +272,16 @@ impl Inputs {
         Inputs {
             // Saturated here, at the boundary: the book model itself does not clamp.
             throttle: values.real(V::ThrottleCmd).clamp(0.0, 1.0),
-            surfaces: Vector3::new(values.real(V::ElevatorCmd), values.real(V::AileronCmd), values.real(V::RudderCmd)),
-            wind_ned: Vector3::new(values.real(V::WindN), values.real(V::WindE), values.real(V::WindD)),
+            surfaces: Vector3::new(
+                values.real(V::ElevatorCmd),
+                values.real(V::AileronCmd),
+                values.real(V::RudderCmd),
+            ),
+            wind_ned: Vector3::new(
+                values.real(V::WindN),
+                values.real(V::WindE),
+                values.real(V::WindD),
+            ),
         }
     }
 }
@@ -278,7 +296,13 @@ impl F16 {
     /// Refuses a state the model cannot continue from, naming what is wrong.
     fn check(&self, x: &PlantState, wind_ned: &Vector3<f64>) -> Result<(), String> {
         let a = &x.airframe;
-        let finite = a.pos_ned.iter().chain(a.vel_body.iter()).chain(a.omega.iter()).chain(x.surfaces.iter()).all(|v| v.is_finite())
+        let finite = a
+            .pos_ned
+            .iter()
+            .chain(a.vel_body.iter())
+            .chain(a.omega.iter())
+            .chain(x.surfaces.iter())
+            .all(|v| v.is_finite())
             && x.attitude.coords.iter().all(|v| v.is_finite())
             && a.power.is_finite();
         if !finite {
@@ -286,11 +310,15 @@ impl F16 {
         }
         let vt = dynamics::air_relative_velocity(a, wind_ned).norm();
         if vt < MIN_AIRSPEED {
-            return Err(format!("airspeed {vt:.3} m/s: the F-16 model is defined only above {MIN_AIRSPEED} m/s"));
+            return Err(format!(
+                "airspeed {vt:.3} m/s: the F-16 model is defined only above {MIN_AIRSPEED} m/s"
+            ));
         }
         let h = -a.pos_ned.z;
         if h > MAX_ALTITUDE {
-            return Err(format!("altitude {h:.0} m is above the model's atmosphere ({MAX_ALTITUDE} m)"));
+            return Err(format!(
+                "altitude {h:.0} m is above the model's atmosphere ({MAX_ALTITUDE} m)"
+            ));
         }
         Ok(())
     }
@@ -341,10 +369,23 @@ impl F16 {
 
     /// The initial state from the `_0` parameters (trim_mode 0).
     fn initial_state(values: &Values, wind_ned: &Vector3<f64>) -> State {
-        let attitude = Euler::new(values.real(V::Phi0), values.real(V::Theta0), values.real(V::Psi0)).to_quaternion();
-        let v_air = dynamics::body_velocity(values.real(V::Vt0), values.real(V::Alpha0), values.real(V::Beta0));
+        let attitude = Euler::new(
+            values.real(V::Phi0),
+            values.real(V::Theta0),
+            values.real(V::Psi0),
+        )
+        .to_quaternion();
+        let v_air = dynamics::body_velocity(
+            values.real(V::Vt0),
+            values.real(V::Alpha0),
+            values.real(V::Beta0),
+        );
         State {
-            pos_ned: Vector3::new(values.real(V::PosN0), values.real(V::PosE0), -values.real(V::H0)),
+            pos_ned: Vector3::new(
+                values.real(V::PosN0),
+                values.real(V::PosE0),
+                -values.real(V::H0),
+            ),
             vel_body: v_air + attitude.inverse() * wind_ned,
             attitude,
             omega: Vector3::new(values.real(V::P0), values.real(V::Q0), values.real(V::R0)),
@@ -352,11 +393,26 @@ impl F16 {
         }
     }
 
-    fn trimmed_state(values: &Values, config: &Config, wind_ned: &Vector3<f64>, log: &Log) -> Result<(State, Controls), String> {
+    fn trimmed_state(
+        values: &Values,
+        config: &Config,
+        wind_ned: &Vector3<f64>,
+        log: &Log,
+    ) -> Result<(State, Controls), String> {
         let (kind, name) = match values.integer(V::TrimMode) {
             1 => (TrimKind::WingsLevel, "wings-level"),
-            2 => (TrimKind::Turn { turn_rate: values.real(V::TrimTurnRate) }, "coordinated turn"),
-            _ => (TrimKind::PullUp { pitch_rate: values.real(V::TrimPitchRate) }, "pull-up"),
+            2 => (
+                TrimKind::Turn {
+                    turn_rate: values.real(V::TrimTurnRate),
+                },
+                "coordinated turn",
+            ),
+            _ => (
+                TrimKind::PullUp {
+                    pitch_rate: values.real(V::TrimPitchRate),
+                },
+                "pull-up",
+            ),
         };
         let request = TrimRequest {
             vt: values.real(V::Vt0),
@@ -375,13 +431,28 @@ impl F16 {
             log.message(Severity::Warning, &format!("the trim needs throttle {:.4}, outside 0..1: throttle_cmd is saturated, so the aircraft cannot hold this trim", t.controls.throttle));
         }
         let surfaces = [t.controls.elevator, t.controls.aileron, t.controls.rudder];
-        for (servo, (deflection, surface)) in config.servos.iter().zip(surfaces.iter().zip(["elevator", "aileron", "rudder"])) {
+        for (servo, (deflection, surface)) in config
+            .servos
+            .iter()
+            .zip(surfaces.iter().zip(["elevator", "aileron", "rudder"]))
+        {
             if deflection.abs() > servo.limit {
-                log.message(Severity::Warning, &format!("the trim needs {surface} {:.3} deg, beyond its limit {:.3} deg", deflection / DEG, servo.limit / DEG));
+                log.message(
+                    Severity::Warning,
+                    &format!(
+                        "the trim needs {surface} {:.3} deg, beyond its limit {:.3} deg",
+                        deflection / DEG,
+                        servo.limit / DEG
+                    ),
+                );
             }
         }
         let mut state = t.state;
-        state.pos_ned = Vector3::new(values.real(V::PosN0), values.real(V::PosE0), -values.real(V::H0));
+        state.pos_ned = Vector3::new(
+            values.real(V::PosN0),
+            values.real(V::PosE0),
+            -values.real(V::H0),
+        );
         state.vel_body += state.attitude.inverse() * wind_ned;
         Ok((state, t.controls))
     }
@@ -396,7 +467,8 @@ impl F16 {
         let mut x = self.state;
         for i in 0..n {
             x = rk4_step(&x, h, |x| self.config.derivative(x, &inputs)).normalized();
-            self.check(&x, &inputs.wind_ned).map_err(|m| format!("at t = {:.6} s: {m}", time + (i + 1) as f64 * h))?;
+            self.check(&x, &inputs.wind_ned)
+                .map_err(|m| format!("at t = {:.6} s: {m}", time + (i + 1) as f64 * h))?;
         }
         self.state = x;
         Ok(())
@@ -412,7 +484,13 @@ impl Model for F16 {
         let values = Values::start(V::VARIABLES);
         let config = Config::from(&values);
         let inputs = Inputs::from(&values);
-        F16 { config, state: PlantState::new(Self::initial_state(&values, &inputs.wind_ned), Vector3::zeros()) }
+        F16 {
+            config,
+            state: PlantState::new(
+                Self::initial_state(&values, &inputs.wind_ned),
+                Vector3::zeros(),
+            ),
+        }
     }
 
     fn initialize(&mut self, _time: f64, values: &mut Values, log: &Log) -> Result<(), String> {
@@ -429,7 +507,9 @@ impl Model for F16 {
         } else {
             Self::trimmed_state(values, &config, &inputs.wind_ned, log)?
         };
-        let surfaces = Vector3::from_fn(|i, _| config.servos[i].saturate([trim.elevator, trim.aileron, trim.rudder][i]));
+        let surfaces = Vector3::from_fn(|i, _| {
+            config.servos[i].saturate([trim.elevator, trim.aileron, trim.rudder][i])
+        });
         let state = PlantState::new(airframe, surfaces);
         let candidate = F16 { config, state };
         candidate.check(&state, &inputs.wind_ned)?;
@@ -451,7 +531,16 @@ impl Model for F16 {
     fn save(&self, out: &mut Writer) {
         let x = &self.state;
         let a = &x.airframe;
-        let numbers: Vec<f64> = a.pos_ned.iter().chain(a.vel_body.iter()).chain(x.attitude.coords.iter()).chain(a.omega.iter()).chain(x.surfaces.iter()).copied().chain([a.power]).collect();
+        let numbers: Vec<f64> = a
+            .pos_ned
+            .iter()
+            .chain(a.vel_body.iter())
+            .chain(x.attitude.coords.iter())
+            .chain(a.omega.iter())
+            .chain(x.surfaces.iter())
+            .copied()
+            .chain([a.power])
+            .collect();
         out.f64s(&numbers);
     }
 
@@ -472,7 +561,11 @@ impl Model for F16 {
             omega: Vector3::new(n[10], n[11], n[12]),
             power: n[16],
         };
-        self.state = PlantState { airframe, attitude, surfaces: Vector3::new(n[13], n[14], n[15]) };
+        self.state = PlantState {
+            airframe,
+            attitude,
+            surfaces: Vector3::new(n[13], n[14], n[15]),
+        };
         Ok(())
     }
 }

@@ -10,8 +10,8 @@ pub mod atmosphere;
 pub mod data;
 pub mod dynamics;
 pub mod engine;
-pub mod trim;
 pub mod fmu;
 pub mod servo;
+pub mod trim;
 
 pub use fmu::F16;

@@ -21,7 +21,8 @@ impl Servo {
     /// Deflection rate toward `command` from `position`.
     #[inline]
     pub fn rate(&self, position: f64, command: f64) -> f64 {
-        (self.bandwidth * (self.saturate(command) - position)).clamp(-self.rate_limit, self.rate_limit)
+        (self.bandwidth * (self.saturate(command) - position))
+            .clamp(-self.rate_limit, self.rate_limit)
     }
 }
 
@@ -29,7 +30,11 @@ impl Servo {
 mod tests {
     use super::*;
 
-    const ELEVATOR: Servo = Servo { bandwidth: 20.2, limit: 0.436, rate_limit: 1.047 };
+    const ELEVATOR: Servo = Servo {
+        bandwidth: 20.2,
+        limit: 0.436,
+        rate_limit: 1.047,
+    };
 
     #[test]
     fn small_errors_follow_the_first_order_lag() {

@@ -91,7 +91,7 @@ const JACOBIAN_STEP: f64 = 1e-6;
 
 /// Trims the airframe `af` for the steady flight `req`.
 pub fn trim(req: &TrimRequest, af: &Airframe) -> Result<Trim, TrimError> {
-    if !(req.vt > 0.0) || !req.vt.is_finite() {
+    if !req.vt.is_finite() || req.vt <= 0.0 {
         return Err(TrimError {
             residual: f64::INFINITY,
             message: format!("cannot trim at airspeed {} m/s", req.vt),
@@ -170,7 +170,9 @@ fn implausible(x: &Unknowns) -> Option<String> {
     checks
         .iter()
         .find(|(_, value, low, high)| !(low..=high).contains(&value))
-        .map(|(name, value, low, high)| format!("it needs {name} {value:.1}°, outside {low}..{high}°"))
+        .map(|(name, value, low, high)| {
+            format!("it needs {name} {value:.1}°, outside {low}..{high}°")
+        })
 }
 
 /// The six unknowns: throttle, elevator, aileron, rudder (rad), alpha, beta (rad).
@@ -184,7 +186,14 @@ fn expand_wings_level(x: &[f64; 3]) -> Unknowns {
 /// Starting points for Newton: the book's (throttle 0.2, elevator -1°, alpha 5°), then one
 /// with alpha from the lift the flight needs (slow or high-g trims sit far from 5°).
 fn initial_guesses(req: &TrimRequest, af: &Airframe) -> [Unknowns; 2] {
-    let book = [0.2, (-1.0f64).to_radians(), 0.0, 0.0, 5.0f64.to_radians(), 0.0];
+    let book = [
+        0.2,
+        (-1.0f64).to_radians(),
+        0.0,
+        0.0,
+        5.0f64.to_radians(),
+        0.0,
+    ];
     let load_factor = match req.kind {
         TrimKind::WingsLevel => req.gamma.cos(),
         TrimKind::Turn { turn_rate } => (1.0 + (turn_rate * req.vt / af.g).powi(2)).sqrt(),
@@ -194,7 +203,14 @@ fn initial_guesses(req: &TrimRequest, af: &Airframe) -> [Unknowns; 2] {
     let lift_coefficient = load_factor * af.mass * af.g / (qbar * af.s);
     // Below stall, -CZ ≈ 0.1 + 0.063 per degree of alpha (the CZ table, alpha 0..20°).
     let alpha_deg = ((lift_coefficient - 0.1) / 0.063).clamp(-5.0, 35.0);
-    let lift_based = [0.5, (-3.0f64).to_radians(), 0.0, 0.0, alpha_deg.to_radians(), 0.0];
+    let lift_based = [
+        0.5,
+        (-3.0f64).to_radians(),
+        0.0,
+        0.0,
+        alpha_deg.to_radians(),
+        0.0,
+    ];
     [book, lift_based]
 }
 
@@ -210,7 +226,9 @@ fn flight_condition(req: &TrimRequest, af: &Airframe, x: &Unknowns) -> FlightCon
     let [throttle, elevator, aileron, rudder, alpha, beta] = *x;
     let (phi, theta, omega) = match req.kind {
         TrimKind::WingsLevel => (0.0, alpha + req.gamma, Vector3::zeros()),
-        TrimKind::PullUp { pitch_rate } => (0.0, alpha + req.gamma, Vector3::new(0.0, pitch_rate, 0.0)),
+        TrimKind::PullUp { pitch_rate } => {
+            (0.0, alpha + req.gamma, Vector3::new(0.0, pitch_rate, 0.0))
+        }
         TrimKind::Turn { turn_rate } => {
             let g_turn = turn_rate * req.vt / af.g;
             let phi = coordinated_bank(g_turn, alpha, beta, req.gamma);
@@ -276,7 +294,10 @@ fn residuals(req: &TrimRequest, af: &Airframe, x: &Unknowns) -> [f64; 6] {
 }
 
 fn max_abs(r: &[f64]) -> f64 {
-    r.iter().fold(0.0, |m, v| if v.is_nan() { f64::NAN } else { m.max(v.abs()) })
+    r.iter().fold(
+        0.0,
+        |m, v| if v.is_nan() { f64::NAN } else { m.max(v.abs()) },
+    )
 }
 
 /// Newton's method on `f(x) = 0` from `x0`: central-difference Jacobian, and a backtracking
@@ -353,15 +374,16 @@ fn jacobian<const N: usize>(f: &impl Fn(&[f64; N]) -> [f64; N], x: &[f64; N]) ->
 fn solve_linear<const N: usize>(mut a: [[f64; N]; N], mut b: [f64; N]) -> Option<[f64; N]> {
     for k in 0..N {
         let pivot = (k..N).max_by(|&i, &j| a[i][k].abs().total_cmp(&a[j][k].abs()))?;
-        if !(a[pivot][k].abs() > 0.0) {
+        if a[pivot][k] == 0.0 || a[pivot][k].is_nan() {
             return None;
         }
         a.swap(k, pivot);
         b.swap(k, pivot);
+        let pivot_row = a[k];
         for i in k + 1..N {
-            let factor = a[i][k] / a[k][k];
-            for j in k..N {
-                a[i][j] -= factor * a[k][j];
+            let factor = a[i][k] / pivot_row[k];
+            for (entry, above) in a[i][k..].iter_mut().zip(&pivot_row[k..]) {
+                *entry -= factor * above;
             }
             b[i] -= factor * b[k];
         }
@@ -398,8 +420,16 @@ mod tests {
     /// All the state's rates (not only the trimmed ones) vanish, except position and attitude.
     fn assert_steady(t: &Trim, af: &Airframe) {
         let e = evaluate(&t.state, &t.controls, &Vector3::zeros(), af);
-        let (vt_dot, alpha_dot, beta_dot) = wind_axis_rates(&t.state.vel_body, &e.derivative.vel_body);
-        for r in [vt_dot, alpha_dot, beta_dot, e.derivative.omega.x, e.derivative.omega.y, e.derivative.omega.z] {
+        let (vt_dot, alpha_dot, beta_dot) =
+            wind_axis_rates(&t.state.vel_body, &e.derivative.vel_body);
+        for r in [
+            vt_dot,
+            alpha_dot,
+            beta_dot,
+            e.derivative.omega.x,
+            e.derivative.omega.y,
+            e.derivative.omega.z,
+        ] {
             assert!(r.abs() < 1e-9, "residual {r}");
         }
         assert_eq!(e.derivative.power, 0.0);
@@ -411,9 +441,20 @@ mod tests {
         let af = Airframe::new(0.35);
         let t = trim(&wings_level(502.0 * FT, 0.0, 0.0), &af).unwrap();
         let elevator_deg = t.controls.elevator * RTOD;
-        assert!((t.controls.throttle - 0.1385).abs() <= four_digits(0.1385), "{}", t.controls.throttle);
-        assert!((elevator_deg - -0.7588).abs() <= four_digits(0.7588), "{elevator_deg}");
-        assert!((t.alpha - 0.03691).abs() <= four_digits(0.03691), "{}", t.alpha);
+        assert!(
+            (t.controls.throttle - 0.1385).abs() <= four_digits(0.1385),
+            "{}",
+            t.controls.throttle
+        );
+        assert!(
+            (elevator_deg - -0.7588).abs() <= four_digits(0.7588),
+            "{elevator_deg}"
+        );
+        assert!(
+            (t.alpha - 0.03691).abs() <= four_digits(0.03691),
+            "{}",
+            t.alpha
+        );
         assert!(t.residual < 1e-12, "{}", t.residual);
         assert_steady(&t, &af);
         assert_eq!((t.beta, t.phi, t.theta), (0.0, 0.0, t.alpha));
@@ -432,16 +473,22 @@ mod tests {
             assert!((-velocity_ned.z - 200.0 * gamma.sin()).abs() < 1e-9);
             // unaccelerated: the accelerometer reads 1 g up
             let force_ned = t.state.attitude * e.specific_force;
-            assert!((force_ned - Vector3::new(0.0, 0.0, -af.g)).amax() < 1e-9, "{force_ned}");
+            assert!(
+                (force_ned - Vector3::new(0.0, 0.0, -af.g)).amax() < 1e-9,
+                "{force_ned}"
+            );
         }
     }
 
     #[test]
     fn coordinated_turn_turns_at_the_requested_rate() {
         let af = Airframe::new(0.35);
-        for (vt, altitude, gamma_deg, turn_rate) in
-            [(502.0 * FT, 0.0, 0.0, 0.3), (200.0, 3000.0, 0.0, 0.1), (150.0, 0.0, 10.0, -0.2), (250.0, 8000.0, -5.0, 0.05)]
-        {
+        for (vt, altitude, gamma_deg, turn_rate) in [
+            (502.0 * FT, 0.0, 0.0, 0.3),
+            (200.0, 3000.0, 0.0, 0.1),
+            (150.0, 0.0, 10.0, -0.2),
+            (250.0, 8000.0, -5.0, 0.05),
+        ] {
             let gamma = f64::to_radians(gamma_deg);
             let req = TrimRequest {
                 vt,
@@ -453,11 +500,18 @@ mod tests {
             let t = trim(&req, &af).unwrap();
             assert_steady(&t, &af);
             let rates = euler_rates(&Euler::new(t.phi, t.theta, req.psi), &t.state.omega);
-            assert!((rates.z - turn_rate).abs() < 1e-12 && rates.x.abs() < 1e-12 && rates.y.abs() < 1e-12);
+            assert!(
+                (rates.z - turn_rate).abs() < 1e-12
+                    && rates.x.abs() < 1e-12
+                    && rates.y.abs() < 1e-12
+            );
             assert!(t.phi.signum() == turn_rate.signum());
             let e = evaluate(&t.state, &t.controls, &Vector3::zeros(), &af);
             let velocity_ned = e.derivative.pos_ned;
-            assert!((-velocity_ned.z - vt * gamma.sin()).abs() < 1e-9, "climb rate");
+            assert!(
+                (-velocity_ned.z - vt * gamma.sin()).abs() < 1e-9,
+                "climb rate"
+            );
             // the velocity turns about the vertical at ψ̇: a = ψ̇ ẑ × v, f = a - g
             let acceleration = Vector3::new(0.0, 0.0, turn_rate).cross(&velocity_ned);
             let force_ned = t.state.attitude * e.specific_force;
@@ -465,11 +519,17 @@ mod tests {
             if gamma == 0.0 {
                 // level: load factor sqrt(1 + G²); nz ≈ 1 / cos φ (exact for alpha = beta = 0)
                 let g_turn = turn_rate * vt / af.g;
-                assert!((e.specific_force.norm() / af.g - (1.0 + g_turn * g_turn).sqrt()).abs() < 1e-10);
+                assert!(
+                    (e.specific_force.norm() / af.g - (1.0 + g_turn * g_turn).sqrt()).abs() < 1e-10
+                );
                 // (the exact statement is in wind axes; body-axis nz drifts from it with alpha:
                 // 5.5 % at the book's 0.3 rad/s turn, alpha 0.25 rad)
                 let nz = -e.specific_force.z / af.g;
-                assert!((nz * t.phi.cos() - 1.0).abs() < 0.06, "nz {nz}, phi {}", t.phi);
+                assert!(
+                    (nz * t.phi.cos() - 1.0).abs() < 0.06,
+                    "nz {nz}, phi {}",
+                    t.phi
+                );
             }
         }
     }
@@ -491,48 +551,91 @@ mod tests {
             assert_eq!((t.phi, t.theta), (0.0, t.alpha));
             // the engine's angular momentum needs some aileron and rudder
             assert!(t.controls.aileron != 0.0 && t.controls.rudder != 0.0);
-            // the path curves up at Q: normal specific force vt Q + g (level path)
+            // the path curves up at Q: normal specific force vt Q + g on a level path (cos beta:
+            // the trim has a hair of sideslip)
             let e = evaluate(&t.state, &t.controls, &Vector3::zeros(), &af);
             let force_ned = t.state.attitude * e.specific_force;
-            assert!((force_ned.z - -(vt * pitch_rate + af.g)).abs() < 1e-8, "{force_ned}");
-            assert!(force_ned.xy().amax() < 1e-8, "{force_ned}");
+            let expected = vt * t.beta.cos() * pitch_rate + af.g;
+            assert!((force_ned.z + expected).abs() < 1e-9, "{force_ned}");
+            assert!(force_ned.xy().amax() < 1e-9, "{force_ned}");
         }
     }
 
     #[test]
-    fn envelope_trims_converge() {
+    fn trims_converge_over_the_envelope() {
         let af = Airframe::new(0.35);
-        let mut report = Vec::new();
-        for vt in [100.0, 150.0, 200.0, 300.0] {
-            for altitude in [0.0, 6000.0, 12000.0] {
-                for gamma_deg in [-30.0f64, 0.0, 30.0] {
-                    let req = wings_level(vt, altitude, gamma_deg.to_radians());
-                    report.push((req, trim(&req, &af)));
+        let mut requests = Vec::new();
+        let kinds = [
+            TrimKind::WingsLevel,
+            TrimKind::Turn { turn_rate: 0.05 },
+            TrimKind::Turn { turn_rate: -0.2 },
+            TrimKind::PullUp { pitch_rate: 0.1 },
+        ];
+        for vt in [100.0, 200.0, 300.0] {
+            for altitude in [0.0, 6000.0] {
+                for gamma_deg in [-10.0f64, 0.0, 10.0] {
+                    for kind in kinds {
+                        requests.push(TrimRequest {
+                            vt,
+                            altitude,
+                            gamma: gamma_deg.to_radians(),
+                            psi: 0.0,
+                            kind,
+                        });
+                    }
                 }
             }
         }
-        let failures: Vec<String> = report
+        // wings level up to 12 km and ±30°
+        for vt in [100.0, 150.0, 200.0, 300.0] {
+            for gamma_deg in [-30.0f64, 0.0, 30.0] {
+                requests.push(wings_level(vt, 12000.0, gamma_deg.to_radians()));
+            }
+        }
+        // pull-ups at 500 ft/s up to 0.2 rad/s
+        for pitch_rate in [0.05, 0.1, 0.15, 0.2] {
+            requests.push(TrimRequest {
+                vt: 500.0 * FT,
+                altitude: 0.0,
+                gamma: 0.0,
+                psi: 0.0,
+                kind: TrimKind::PullUp { pitch_rate },
+            });
+        }
+        let failures: Vec<String> = requests
             .iter()
-            .filter_map(|(req, t)| t.as_ref().err().map(|e| format!("{req:?}: {e}")))
+            .filter_map(|req| match trim(req, &af) {
+                Ok(t) if t.residual < 1e-9 => None,
+                Ok(t) => Some(format!("{req:?}: residual {}", t.residual)),
+                Err(e) => Some(format!("{req:?}: {e}")),
+            })
             .collect();
         assert!(failures.is_empty(), "{}", failures.join("\n"));
     }
 
     #[test]
     fn linear_solve_pivots() {
-        let x = solve_linear([[0.0, 2.0, 1.0], [1.0, 1.0, 0.0], [3.0, 0.0, 1.0]], [5.0, 3.0, 6.0]).unwrap();
+        let x = solve_linear(
+            [[0.0, 2.0, 1.0], [1.0, 1.0, 0.0], [3.0, 0.0, 1.0]],
+            [5.0, 3.0, 6.0],
+        )
+        .unwrap();
         for (v, e) in x.iter().zip([1.4, 1.6, 1.8]) {
             assert!((v - e).abs() < 1e-14, "{x:?}");
         }
-        assert!(solve_linear([[1.0, 2.0], [2.0, 4.0]], [1.0, 2.0]).is_none_or(|x| !x.iter().all(|v| v.is_finite())));
+        assert!(solve_linear([[1.0, 2.0], [2.0, 4.0]], [1.0, 2.0])
+            .is_none_or(|x| !x.iter().all(|v| v.is_finite())));
     }
 
     #[test]
     fn too_slow_to_fly_is_an_error_with_the_residual() {
         let af = Airframe::new(0.35);
+        // the equations have a root there, but at alpha 45.1° and elevator 257°
         let e = trim(&wings_level(30.0, 0.0, 0.0), &af).unwrap_err();
-        assert!(e.residual > 1e-9);
-        assert!(e.to_string().contains("max residual"), "{e}");
+        assert!(
+            e.to_string().contains("alpha") && e.to_string().contains("max residual"),
+            "{e}"
+        );
         assert!(trim(&wings_level(0.0, 0.0, 0.0), &af).is_err());
     }
 }
