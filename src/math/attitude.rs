@@ -54,8 +54,9 @@ impl Euler {
     /// `sin theta` loses half the digits of theta there).
     pub fn from_quaternion(q: &UnitQuaternion<f64>) -> Self {
         let (w, x, y, z) = (q.w, q.i, q.j, q.k);
-        let a = (w + y).hypot(z - x);
-        let b = (w - y).hypot(z + x);
+        // Both at most √2: no overflow for the plain root to guard against (hypot is slower).
+        let a = ((w + y) * (w + y) + (z - x) * (z - x)).sqrt();
+        let b = ((w - y) * (w - y) + (z + x) * (z + x)).sqrt();
         // tan(theta/2 + π/4) = A / B
         let theta = 2.0 * a.atan2(b) - FRAC_PI_2;
         let mut difference = 2.0 * (z - x).atan2(w + y); // psi - phi
@@ -133,7 +134,14 @@ mod tests {
             for &theta in &pitches {
                 for &psi in &angles {
                     let e = Euler::new(phi, theta, psi);
-                    let back = Euler::from_quaternion(&e.to_quaternion());
+                    let q = e.to_quaternion();
+                    let back = Euler::from_quaternion(&q);
+                    // -q is the same attitude
+                    let negated = UnitQuaternion::new_unchecked(-q.into_inner());
+                    let other = Euler::from_quaternion(&negated);
+                    assert!(angle_diff(other.phi, back.phi) < 1e-14, "{other:?}");
+                    assert!((other.theta - back.theta).abs() < 1e-14, "{other:?}");
+                    assert!(angle_diff(other.psi, back.psi) < 1e-14, "{other:?}");
                     assert!(angle_diff(back.phi, phi) < 1e-12, "{e:?} -> {back:?}");
                     assert!((back.theta - theta).abs() < 1e-12, "{e:?} -> {back:?}");
                     assert!(angle_diff(back.psi, psi) < 1e-12, "{e:?} -> {back:?}");

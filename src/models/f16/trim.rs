@@ -97,60 +97,85 @@ pub fn trim(req: &TrimRequest, af: &Airframe) -> Result<Trim, TrimError> {
             message: format!("cannot trim at airspeed {} m/s", req.vt),
         });
     }
-    let guesses = initial_guesses(req, af);
     let mut best: Option<TrimError> = None;
-    for guess in guesses {
-        let outcome = match req.kind {
-            TrimKind::WingsLevel => {
-                let [throttle, elevator, _, _, alpha, _] = guess;
-                solve([throttle, elevator, alpha], |x| {
-                    let r = residuals(req, af, &expand_wings_level(x));
-                    [r[0], r[1], r[4]]
-                })
-                .map(|(x, iterations)| (expand_wings_level(&x), iterations))
-            }
-            TrimKind::Turn { .. } | TrimKind::PullUp { .. } => {
-                solve(guess, |x| residuals(req, af, x))
-            }
-        };
-        match outcome {
-            Ok((unknowns, iterations)) => {
-                let condition = flight_condition(req, af, &unknowns);
-                let residual = max_abs(&residuals(req, af, &unknowns));
-                if let Some(message) = implausible(&unknowns) {
-                    if best.as_ref().is_none_or(|b| b.residual > ACCEPTED_RESIDUAL) {
-                        best = Some(TrimError { residual, message });
-                    }
-                } else if residual < ACCEPTED_RESIDUAL {
-                    return Ok(Trim {
-                        state: condition.state,
-                        controls: condition.controls,
-                        alpha: unknowns[4],
-                        beta: unknowns[5],
-                        phi: condition.phi,
-                        theta: condition.theta,
-                        residual,
-                        iterations,
-                    });
-                }
-            }
+    for guess in initial_guesses(req, af) {
+        let attempt = solve_from(req, af, guess).and_then(|(x, n)| accept(req, af, &x, n));
+        match attempt {
+            Ok(t) => return Ok(t),
             Err(e) => {
-                if best.as_ref().is_none_or(|b| e.residual < b.residual) {
+                if best.as_ref().is_none_or(|b| tells_more(&e, b)) {
                     best = Some(e);
                 }
             }
         }
     }
-    let e = best.unwrap_or(TrimError {
-        residual: f64::INFINITY,
-        message: String::new(),
-    });
+    let e = best.expect("there is at least one initial guess");
     Err(TrimError {
         residual: e.residual,
         message: format!(
             "no trim for {:?} at vt {} m/s, altitude {} m, gamma {} rad: {} (max residual {:.3e})",
             req.kind, req.vt, req.altitude, req.gamma, e.message, e.residual
         ),
+    })
+}
+
+/// Which failure to report: a root out of bounds says more than a failed search; between
+/// failed searches, the one that got closer.
+fn tells_more(e: &TrimError, than: &TrimError) -> bool {
+    let at_root = |t: &TrimError| t.residual < ACCEPTED_RESIDUAL;
+    match (at_root(e), at_root(than)) {
+        (true, false) => true,
+        (false, false) => e.residual < than.residual,
+        _ => false,
+    }
+}
+
+/// Newton from one initial guess, on the unknowns of the request's kind.
+fn solve_from(
+    req: &TrimRequest,
+    af: &Airframe,
+    guess: Unknowns,
+) -> Result<(Unknowns, usize), TrimError> {
+    match req.kind {
+        TrimKind::WingsLevel => {
+            let [throttle, elevator, _, _, alpha, _] = guess;
+            solve([throttle, elevator, alpha], |x| {
+                let r = residuals(req, af, &expand_wings_level(x));
+                [r[0], r[1], r[4]]
+            })
+            .map(|(x, iterations)| (expand_wings_level(&x), iterations))
+        }
+        TrimKind::Turn { .. } | TrimKind::PullUp { .. } => solve(guess, |x| residuals(req, af, x)),
+    }
+}
+
+/// The trim at a root of the equations, unless the root lies outside the data.
+fn accept(
+    req: &TrimRequest,
+    af: &Airframe,
+    x: &Unknowns,
+    iterations: usize,
+) -> Result<Trim, TrimError> {
+    let residual = max_abs(&residuals(req, af, x));
+    if let Some(message) = implausible(x) {
+        return Err(TrimError { residual, message });
+    }
+    if residual >= ACCEPTED_RESIDUAL {
+        return Err(TrimError {
+            residual,
+            message: "the residual of the other equations is too large".to_owned(),
+        });
+    }
+    let condition = flight_condition(req, af, x);
+    Ok(Trim {
+        state: condition.state,
+        controls: condition.controls,
+        alpha: x[4],
+        beta: x[5],
+        phi: condition.phi,
+        theta: condition.theta,
+        residual,
+        iterations,
     })
 }
 
