@@ -434,15 +434,16 @@ impl ModelInfo {
         }
         writeln!(x, "    </Outputs>")?;
         writeln!(x, "    <InitialUnknowns>")?;
-        // Outputs and calculated parameters, computed at initialization from the parameters
-        // and the inputs' start values: no dependencies attribute (depends on all knowns).
-        for (i, _) in self.variables.iter().enumerate().filter(|(_, v)| {
-            matches!(
-                v.causality,
-                Causality::Output | Causality::CalculatedParameter
-            )
-        }) {
-            writeln!(x, r#"      <Unknown index="{}"/>"#, i + 1)?;
+        // Outputs and calculated parameters are computed at initialization from the
+        // parameters and the inputs' start values: each depends on every input.
+        let inputs: Vec<String> = (self.variables.iter().enumerate())
+            .filter(|(_, v)| v.causality == Causality::Input)
+            .map(|(i, _)| (i + 1).to_string())
+            .collect();
+        let inputs = inputs.join(" ");
+        let computed = |v: &&Variable| matches!(v.causality, Causality::Output | Causality::CalculatedParameter);
+        for (i, _) in self.variables.iter().enumerate().filter(|(_, v)| computed(v)) {
+            writeln!(x, r#"      <Unknown index="{}" dependencies="{inputs}"/>"#, i + 1)?;
         }
         writeln!(x, "    </InitialUnknowns>")?;
         writeln!(x, "  </ModelStructure>")

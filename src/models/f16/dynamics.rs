@@ -48,8 +48,10 @@ pub struct Airframe {
 }
 
 impl Airframe {
-    /// The book's F-16 with its c.g. at `xcg` (fraction of cbar; the data's reference is 0.35).
-    pub fn new(xcg: f64) -> Self {
+    /// The F-16 with c1..c9 computed from the unrounded inertias and the mass 636.94 slug:
+    /// Ṗ, Q̇, Ṙ differ by up to 2e-4 (relative) and vṫ by 3e-6 from the book's published
+    /// numbers, which [`Airframe::new`] reproduces.
+    pub fn from_unrounded_inertias(xcg: f64) -> Self {
         // The one place the airframe's book-unit constants become SI.
         let jx = data::JX_SLUG_FT2 * SLUG_FT2;
         let jy = data::JY_SLUG_FT2 * SLUG_FT2;
@@ -77,11 +79,10 @@ impl Airframe {
         }
     }
 
-    /// The constants behind the book's published check case (Table 3.5-2): c1..c9 rounded to
-    /// four significant digits and 1/mass = 1.57e-3 per slug, as in the book's first-edition
-    /// code (and AeroBench). They move Ṗ, Q̇, Ṙ by up to 2e-4 (relative) and vṫ by 3e-6 from
-    /// [`Airframe::new`]; use `new` to simulate, this to reproduce the published numbers.
-    pub fn with_rounded_constants(xcg: f64) -> Self {
+    /// The book's F-16 with its c.g. at `xcg` (fraction of cbar; the data's reference is 0.35),
+    /// with the constants behind its published numbers (Table 3.5-2): c1..c9 rounded to four
+    /// significant digits and 1/mass = 1.57e-3 per slug, as in the book's code (and AeroBench).
+    pub fn new(xcg: f64) -> Self {
         let [c1, c2, c3, c4, c5, c6, c7, c8, c9] = data::INERTIA_CONSTANTS_ROUNDED;
         Airframe {
             mass: SLUG / data::RM_PER_SLUG_ROUNDED,
@@ -95,7 +96,7 @@ impl Airframe {
             c7: c7 / SLUG_FT2,
             c8,
             c9: c9 / SLUG_FT2,
-            ..Airframe::new(xcg)
+            ..Airframe::from_unrounded_inertias(xcg)
         }
     }
 }
@@ -366,7 +367,7 @@ mod tests {
 
     #[test]
     fn book_check_case_reproduces_all_thirteen_published_derivatives() {
-        let ours = check_case_derivatives(&Airframe::with_rounded_constants(0.40));
+        let ours = check_case_derivatives(&Airframe::new(0.40));
         let mut failures = Vec::new();
         for ((name, printed), value) in PUBLISHED.iter().zip(ours) {
             let expected: f64 = printed.parse().unwrap();
@@ -379,8 +380,8 @@ mod tests {
 
     #[test]
     fn exact_inertia_constants_move_only_the_mass_and_inertia_dependent_derivatives() {
-        let exact = check_case_derivatives(&Airframe::new(0.40));
-        let rounded = check_case_derivatives(&Airframe::with_rounded_constants(0.40));
+        let exact = check_case_derivatives(&Airframe::from_unrounded_inertias(0.40));
+        let rounded = check_case_derivatives(&Airframe::new(0.40));
         for (i, (e, r)) in exact.iter().zip(rounded).enumerate() {
             let relative = ((e - r) / r).abs();
             match PUBLISHED[i].0 {
@@ -396,7 +397,7 @@ mod tests {
     fn book_check_case_body_axis_accelerations() {
         // checks.json's body-axis equivalents of the published state derivative, ft/s²
         let (x, u) = book_check_case();
-        let af = Airframe::with_rounded_constants(0.40);
+        let af = Airframe::new(0.40);
         let d = evaluate(&x, &u, &Vector3::zeros(), &af).derivative;
         let expected = Vector3::new(100.85362578176154, -218.30802337125917, -437.03989909901253);
         assert!(
@@ -465,7 +466,7 @@ mod tests {
     #[test]
     fn inertia_constants_match_the_unrounded_values() {
         // data.json's inertia_constants_exact; c3, c4, c7, c9 there are per slug·ft²
-        let af = Airframe::new(0.35);
+        let af = Airframe::from_unrounded_inertias(0.35);
         let exact = [
             -0.7701191867501533,
             0.027547655172561816,
