@@ -1,3 +1,3 @@
-//! FixedWingGuidance.fmu: the 34 fmi2 functions for the FixedWingGuidance model, and nothing else.
+//! FixedWingGuidance.fmu: the 34 fmi2 functions for the fixed-wing guidance, and nothing else.
 #![allow(non_snake_case)] // the library is named after the model identifier
-// flightfmu::export_fmu!(...) goes here once the model exists.
+flightfmu::export_fmu!(flightfmu::models::fixedwing::FixedWingGuidance);

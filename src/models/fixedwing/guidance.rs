@@ -1,0 +1,164 @@
+//! Flight-path guidance by required acceleration (the paper's Fig. 2, layers 1-3; CONTROL.md):
+//! the path's look-ahead point gives the required acceleration (L1 guidance, which holds the
+//! arc's curvature), and the specific force the wings must make for it gives the load factor and
+//! the bank angle, taken relative to the body so that a vertical climb has no singularity.
+
+use nalgebra::{UnitQuaternion, Vector3};
+
+use super::path::{Path, Projection};
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Gains {
+    /// Look-ahead distance L = V · lookahead_time, at least `lookahead_min`.
+    pub lookahead_time: f64,
+    pub lookahead_min: f64,
+    /// K of a_req = K (V²/L) l̂⊥ (2 is L1 guidance).
+    pub l1_gain: f64,
+    /// Along-path acceleration per m/s of airspeed error, 1/s.
+    pub speed_gain: f64,
+    /// Load-factor command limits.
+    pub nz_max: f64,
+    pub nz_min: f64,
+    /// Lift demands below this (in g) are met by pushing rather than by rolling over.
+    pub push_limit: f64,
+    /// Below this lift (in g) the bank error fades out: with no lift to point, no roll.
+    pub bank_fade: f64,
+    pub g: f64,
+}
+
+/// What the aircraft is doing, from its sensors.
+#[derive(Clone, Copy, Debug)]
+pub struct Aircraft {
+    pub position: Vector3<f64>,
+    pub ground_velocity: Vector3<f64>,
+    /// Velocity relative to the air, NED.
+    pub air_velocity: Vector3<f64>,
+    pub attitude: UnitQuaternion<f64>,
+}
+
+#[derive(Clone, Copy, Debug)]
+pub struct Command {
+    /// Required acceleration, NED, m/s².
+    pub acceleration: Vector3<f64>,
+    pub lookahead: Vector3<f64>,
+    /// Load factor the wings must make.
+    pub nz: f64,
+    /// Roll angle from the body's present attitude to the one that points the lift along
+    /// the required specific force, rad (+ right wing down).
+    pub bank_error: f64,
+    pub projection: Projection,
+}
+
+/// The required acceleration toward the look-ahead point (CONTROL.md step 2).
+/// Returns the acceleration, the look-ahead point and the path's curvature there.
+pub fn required_acceleration(path: &Path, nearest: &Projection, aircraft: &Aircraft, gains: &Gains) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
+    let v = aircraft.ground_velocity;
+    let speed = v.norm().max(1.0);
+    let v_hat = v / speed;
+    let reach = (speed * gains.lookahead_time).max(gains.lookahead_min);
+    let ahead = path.at(nearest.s + reach);
+    let lookahead = ahead.point;
+    let to_lookahead = lookahead - aircraft.position;
+    let distance = to_lookahead.norm().max(1.0);
+    let l_hat = to_lookahead / distance;
+    // The look-ahead point lies on the path, so on an arc the chord geometry makes this
+    // exactly V²/R toward the centre (sin η = d / 2R for a chord d): the curvature
+    // feed-forward is already in it, and it rises before the arc begins.
+    let pursuit = (l_hat - v_hat * l_hat.dot(&v_hat)) * (gains.l1_gain * speed * speed / distance);
+    (pursuit, lookahead, ahead.curvature)
+}
+
+/// Load factor and bank error for a required acceleration and along-path acceleration
+/// (CONTROL.md step 3): f = a_req + a_t v̂ − g, its part f⊥ across the air velocity is lift.
+///
+/// - The bank error is the roll, taken relative to the body, that points the body's lift
+///   axis (−z) along f⊥; the load-factor command is the part of f⊥ along that axis now, so
+///   the aircraft unloads while it rolls and pushes while it is still inverted.
+/// - Small demands (below `push_limit` g) are met by pushing rather than rolling over: the
+///   roll is folded into ±90°, the load factor taking the sign.
+/// - Where little lift is needed (a vertical climb) its direction says little, so the roll
+///   aims at f⊥ + bank_fade·g·n̂, with n̂ the direction the path will curve next (at the
+///   look-ahead point): the aircraft rolls into the plane of the coming arc while unloaded.
+pub fn lift_command(acceleration: &Vector3<f64>, along: f64, next_turn: &Vector3<f64>, aircraft: &Aircraft, gains: &Gains) -> (f64, f64) {
+    let w = aircraft.air_velocity;
+    let w_hat = w / w.norm().max(1.0);
+    let v_hat = aircraft.ground_velocity / aircraft.ground_velocity.norm().max(1.0);
+    let f = acceleration + v_hat * along - Vector3::new(0.0, 0.0, gains.g);
+    let lift = f - w_hat * f.dot(&w_hat);
+    let turn = next_turn - w_hat * next_turn.dot(&w_hat);
+    let turn = if turn.norm() > 1e-9 { turn.normalize() } else { Vector3::zeros() };
+    let reference = lift + turn * (gains.bank_fade * gains.g);
+    let body = aircraft.attitude.inverse_transform_vector(&reference);
+    let mut bank_error = body.y.atan2(-body.z);
+    if reference.norm() < gains.push_limit * gains.g && bank_error.abs() > std::f64::consts::FRAC_PI_2 {
+        bank_error -= std::f64::consts::PI.copysign(bank_error);
+    }
+    let fade = (reference.norm() / (gains.bank_fade * gains.g)).min(1.0);
+    let nz = -aircraft.attitude.inverse_transform_vector(&lift).z / gains.g;
+    (nz.clamp(gains.nz_min, gains.nz_max), bank_error * fade)
+}
+
+/// The whole guidance law at one instant; `progress` is the path distance reached so far.
+pub fn guide(path: &Path, progress: f64, aircraft: &Aircraft, airspeed: f64, gains: &Gains) -> Command {
+    let nearest = path.project(&aircraft.position, progress, 3000.0);
+    let (acceleration, lookahead, next_turn) = required_acceleration(path, &nearest, aircraft, gains);
+    let along = gains.speed_gain * (path.speed - airspeed);
+    let (nz, bank_error) = lift_command(&acceleration, along, &next_turn, aircraft, gains);
+    Command { acceleration, lookahead, nz, bank_error, projection: nearest }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::attitude::Euler;
+    use crate::models::fixedwing::path::PAPER_PATH;
+
+    const GAINS: Gains = Gains { lookahead_time: 1.5, lookahead_min: 50.0, l1_gain: 2.0, speed_gain: 0.5, nz_max: 9.0, nz_min: -3.0, push_limit: 0.5, bank_fade: 0.2, g: 9.80665 };
+
+    fn level(position: Vector3<f64>, heading: f64, speed: f64) -> Aircraft {
+        let velocity = Vector3::new(heading.cos(), heading.sin(), 0.0) * speed;
+        Aircraft { position, ground_velocity: velocity, air_velocity: velocity, attitude: Euler::new(0.0, 0.0, heading).to_quaternion() }
+    }
+
+    #[test]
+    fn on_a_straight_path_level_flight_needs_one_g_and_no_bank() {
+        let path = Path::parse("start 0 0 0 heading 0 gamma 0 speed 150\nline 5000").unwrap();
+        let c = guide(&path, 0.0, &level(Vector3::new(100.0, 0.0, 0.0), 0.0, 150.0), 150.0, &GAINS);
+        assert!(c.acceleration.norm() < 1e-9);
+        assert!((c.nz - 1.0).abs() < 1e-12 && c.bank_error.abs() < 1e-12, "{c:?}");
+    }
+
+    #[test]
+    fn right_of_the_path_it_banks_left_toward_it() {
+        let path = Path::parse("start 0 0 0 heading 0 gamma 0 speed 150\nline 5000").unwrap();
+        let c = guide(&path, 0.0, &level(Vector3::new(100.0, 20.0, 0.0), 0.0, 150.0), 150.0, &GAINS);
+        // Roll left; until it has rolled, the lift axis is asked for no more than now.
+        assert!(c.acceleration.y < 0.0 && c.bank_error < 0.0 && (c.nz - 1.0).abs() < 1e-9, "{c:?}");
+    }
+
+    #[test]
+    fn on_the_pull_up_it_asks_for_v_squared_over_r_plus_one_g() {
+        let path = Path::parse(PAPER_PATH).unwrap();
+        // At the bottom of the quarter circle, on the path, at the path speed.
+        let aircraft = level(Vector3::new(122.0, 0.0, 0.0), 0.0, 156.0);
+        let c = guide(&path, 122.0, &aircraft, 156.0, &GAINS);
+        let expected = 1.0 + 156.0f64.powi(2) / 518.0 / 9.80665;
+        assert!((c.nz - expected).abs() < 1e-9, "nz {} expected about {expected}", c.nz);
+        assert!(c.bank_error.abs() < 1e-9);
+    }
+
+    #[test]
+    fn climbing_vertically_the_bank_is_taken_from_the_body_without_singularity() {
+        let path = Path::parse(PAPER_PATH).unwrap();
+        // Vertical at the top of the first arc, belly... lift pointing south as after the pull-up.
+        let s = 122.0 + 518.0 * std::f64::consts::FRAC_PI_2 + 244.0;
+        let on_path = path.at(s);
+        let attitude = Euler::new(0.0, std::f64::consts::FRAC_PI_2, 0.0).to_quaternion();
+        let velocity = on_path.tangent * 120.0;
+        let aircraft = Aircraft { position: on_path.point, ground_velocity: velocity, air_velocity: velocity, attitude };
+        let c = guide(&path, s, &aircraft, 120.0, &GAINS);
+        // The next arc turns east: the lift must point east, a quarter roll to the right.
+        assert!(c.nz.is_finite() && c.bank_error.is_finite());
+        assert!((c.bank_error - std::f64::consts::FRAC_PI_2).abs() < 0.05, "{}", c.bank_error);
+    }
+}
