@@ -62,6 +62,10 @@ struct Flight {
 }
 
 fn fly(stop: f64, h: f64, wind_step: Option<(f64, f64)>) -> Flight {
+    fly_path(None, &[("vt_0", 156.0)], stop, h, wind_step)
+}
+
+fn fly_path(path_file: Option<&str>, plant: &[(&str, f64)], stop: f64, h: f64, wind_step: Option<(f64, f64)>) -> Flight {
     let tuning = |name: &str| -> Vec<(String, f64)> {
         std::env::var(name).unwrap_or_default().split(',').filter(|s| !s.is_empty()).map(|kv| {
             let (k, v) = kv.split_once('=').unwrap();
@@ -71,8 +75,12 @@ fn fly(stop: f64, h: f64, wind_step: Option<(f64, f64)>) -> Flight {
     let (g, a) = (tuning("GUIDANCE"), tuning("AUTOPILOT"));
     let g: Vec<(&str, f64)> = g.iter().map(|(k, v)| (k.as_str(), *v)).collect();
     let a: Vec<(&str, f64)> = a.iter().map(|(k, v)| (k.as_str(), *v)).collect();
-    let mut f16 = Block::<F16>::new(&[("vt_0", 156.0)]);
+    let mut f16 = Block::<F16>::new(plant);
     let mut guidance = Block::<FixedWingGuidance>::new(&g);
+    if let Some(file) = path_file {
+        let vr = Block::<FixedWingGuidance>::vr("path_file") as u32;
+        guidance.values.set_string(vr, &format!("{}/{file}", env!("CARGO_MANIFEST_DIR")));
+    }
     let mut autopilot = Block::<FixedWingAutopilot>::new(&a);
     f16.initialize();
     guidance.take_from(&f16);
@@ -155,6 +163,16 @@ fn the_paper_path_is_flown_closely_and_the_nose_turns_into_the_wind() {
     assert!(f.wind_step_move < 10.0, "the wind step moved the path error by {} m", f.wind_step_move);
     assert!((78.0..80.0).contains(&f.psi_settled.1) && f.psi_settled.0 < 0.5, "psi {:?}", f.psi_settled);
     assert!(f.lowest_airspeed > 90.0 && f.recovery_time < 30.0, "airspeed {} m/s, recovery {} s", f.lowest_airspeed, f.recovery_time);
+}
+
+#[test]
+fn a_path_of_our_own_from_a_file_is_flown_with_no_change_of_code() {
+    let flight = fly_path(Some("paths/tour.path"), &[("vt_0", 156.0), ("h_0", 1000.0)], 100.0, 0.01, None);
+    let f = figures(&flight, 50.0);
+    println!("tour: path error max {:.2} m, rms {:.2} m; altitude {:.0}..{:.0} m; distance flown {:.0} m",
+        f.max_error, f.rms_error, flight.h.iter().cloned().fold(f64::INFINITY, f64::min), flight.h.iter().cloned().fold(0.0, f64::max), flight.path_s.last().unwrap());
+    assert!(f.max_error < 15.0 && f.rms_error < 5.0, "max {} rms {}", f.max_error, f.rms_error);
+    assert!(*flight.path_s.last().unwrap() > 12_000.0, "the tour was not flown to its end");
 }
 
 /// Load-factor step responses of the autopilot on the F-16, for tuning: `cargo test --release

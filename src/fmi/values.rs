@@ -114,6 +114,12 @@ impl Values {
         self.items[vr.into() as usize] = Value::Real(value);
     }
 
+    /// Writes a String (for tools that drive a model directly; importers go through
+    /// [`check_set`]).
+    pub fn set_string(&mut self, vr: impl Into<u32>, value: &str) {
+        self.items[vr.into() as usize] = Value::String(CString::new(value.replace('\0', " ")).unwrap_or_default());
+    }
+
     /// Stores a value that [`check_set`] accepted.
     pub(crate) fn store(&mut self, vr: usize, value: Value) {
         self.items[vr] = value;
