@@ -2,55 +2,11 @@
 //! wired the way the co-simulation runner wires the FMUs (Gauss-Seidel: plant, guidance,
 //! autopilot): fast enough to pin the flight's figures in every test run.
 
-use flightfmu::fmi::{Log, Model, Values};
+mod common;
+
+use common::closed_loop::Block;
 use flightfmu::models::f16::F16;
 use flightfmu::models::fixedwing::{FixedWingAutopilot, FixedWingGuidance};
-
-/// A model with its values, addressed by variable name.
-struct Block<M: Model> {
-    model: M,
-    values: Values,
-}
-
-impl<M: Model> Block<M> {
-    fn new(parameters: &[(&str, f64)]) -> Self {
-        let mut block = Block { model: M::new(), values: Values::start(M::info().variables) };
-        for (name, value) in parameters {
-            block.set(name, *value);
-        }
-        block
-    }
-    fn vr(name: &str) -> usize {
-        M::info().variable(name).unwrap_or_else(|| panic!("{} has no {name}", M::info().identifier)).0
-    }
-    fn set(&mut self, name: &str, value: f64) {
-        self.values.set_real(Self::vr(name) as u32, value);
-    }
-    fn get(&self, name: &str) -> f64 {
-        match self.values.get(Self::vr(name)) {
-            Some(flightfmu::fmi::Value::Real(r)) => *r,
-            other => panic!("{name}: {other:?}"),
-        }
-    }
-    /// Sets every input of this block that `from` has an output of the same name.
-    fn take_from<N: Model>(&mut self, from: &Block<N>) {
-        for v in M::info().variables.iter().filter(|v| v.causality == flightfmu::fmi::Causality::Input) {
-            if let Some((i, source)) = N::info().variable(v.name) {
-                if source.causality == flightfmu::fmi::Causality::Output {
-                    if let Some(flightfmu::fmi::Value::Real(r)) = from.values.get(i) {
-                        self.values.set_real(Self::vr(v.name) as u32, *r);
-                    }
-                }
-            }
-        }
-    }
-    fn initialize(&mut self) {
-        self.model.initialize(0.0, &mut self.values, &Log::silent()).unwrap();
-    }
-    fn step(&mut self, t: f64, h: f64) -> Result<(), String> {
-        self.model.do_step(t, h, &mut self.values).map_err(|e| format!("{} at t = {t}: {e}", M::info().identifier))
-    }
-}
 
 struct Flight {
     time: Vec<f64>,

@@ -2,6 +2,8 @@
 //! and calls it through the C API exactly as a tool would.
 #![allow(dead_code)]
 
+pub mod closed_loop;
+
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::io::Read;
 use std::path::{Path, PathBuf};
