@@ -282,6 +282,60 @@ pub const UNITS: &[Unit] = &[
         factor: 1.0,
         display: Some(("deg/s", RAD_TO_DEG)),
     },
+    Unit {
+        name: "1/m",
+        base: &[("m", -1)],
+        factor: 1.0,
+        display: None,
+    },
+    Unit {
+        name: "s/m",
+        base: &[("s", 1), ("m", -1)],
+        factor: 1.0,
+        display: None,
+    },
+    Unit {
+        name: "1/rad",
+        base: &[("rad", -1)],
+        factor: 1.0,
+        display: None,
+    },
+    Unit {
+        name: "m2",
+        base: &[("m", 2)],
+        factor: 1.0,
+        display: None,
+    },
+    Unit {
+        name: "kg/m3",
+        base: &[("kg", 1), ("m", -3)],
+        factor: 1.0,
+        display: None,
+    },
+    Unit {
+        name: "kg.m2",
+        base: &[("kg", 1), ("m", 2)],
+        factor: 1.0,
+        display: None,
+    },
+    Unit {
+        name: "N/m",
+        base: &[("kg", 1), ("s", -2)],
+        factor: 1.0,
+        display: None,
+    },
+    Unit {
+        name: "N.s/m2",
+        base: &[("kg", 1), ("m", -1), ("s", -1)],
+        factor: 1.0,
+        display: None,
+    },
+    Unit {
+        name: "N.s2/rad2",
+        base: &[("kg", 1), ("m", 1), ("rad", -2)],
+        factor: 1.0,
+        display: None,
+    },
 ];
 
 pub fn unit(name: &str) -> Option<&'static Unit> {

@@ -1,3 +1,3 @@
-//! DuctedFan.fmu: the 34 fmi2 functions for the DuctedFan model, and nothing else.
-#![allow(non_snake_case)] // the library is named after the model identifier
-// flightfmu::export_fmu!(...) goes here once the model exists.
+//! DuctedFan.fmu: the 34 fmi2 functions for the ducted-fan VTOL plant, and nothing else.
+#![allow(non_snake_case)] // the library is named after the model identifier, DuctedFan
+flightfmu::export_fmu!(flightfmu::models::ductedfan::DuctedFan);

@@ -1,0 +1,202 @@
+//! DuctedFan.fmu from `dist/`, through the C API as an importer uses it.
+
+mod common;
+
+use common::Fmu;
+use flightfmu::fmi::ffi::*;
+
+const OUTPUTS: [&str; 14] = [
+    "pos_n",
+    "pos_e",
+    "h",
+    "phi",
+    "theta",
+    "psi",
+    "p",
+    "q",
+    "r",
+    "vane1",
+    "vane2",
+    "rotor_speed",
+    "ax",
+    "ground_force",
+];
+
+fn record(instance: &mut common::Instance, fmu: &Fmu, steps: usize, h: f64) -> Vec<Vec<f64>> {
+    let vrs: Vec<u32> = OUTPUTS.iter().map(|n| fmu.vr(n)).collect();
+    (0..steps)
+        .map(|_| {
+            instance.step(h);
+            instance.get_many(&vrs)
+        })
+        .collect()
+}
+
+/// The paper's attitude scenario's start: hover at h = 0 m, heading north, over a ground
+/// 10 m below.
+fn hovering<'a>(fmu: &'a Fmu, name: &str) -> common::Instance<'a> {
+    let mut fan = fmu.instantiate(name);
+    fan.initialize(&[("ground_height", -10.0)], &[]);
+    assert_eq!(
+        fan.set_real("rotor_speed_cmd", fan.get("trim_rotor_speed")),
+        fmi2OK
+    );
+    fan
+}
+
+#[test]
+fn thirty_seconds_of_hover_at_the_trim_rotor_speed_hold_position_within_a_millimetre() {
+    let fmu = Fmu::load("DuctedFan", "hover30");
+    let mut fan = hovering(&fmu, "fan");
+    let trim = fan.get("trim_rotor_speed");
+    println!("trim rotor speed {trim:.4} rad/s");
+    assert!((trim - 1032.0).abs() < 1.0, "{trim}");
+    assert_eq!(fan.get("rotor_speed"), trim);
+    assert!((fan.get("thrust") - 2.5 * 9.80665).abs() < 1e-9);
+    assert!((fan.get("az") + 9.80665).abs() < 1e-9);
+    for _ in 0..3000 {
+        fan.step(0.01);
+    }
+    let drift = [fan.get("pos_n"), fan.get("pos_e"), fan.get("h")]
+        .iter()
+        .fold(0.0f64, |m, v| m.max(v.abs()));
+    println!("after 30 s of hover: largest position change {drift:.3e} m");
+    assert!(drift < 1e-3, "drifted {drift} m");
+    for name in ["phi", "theta", "psi", "vt", "ground_force"] {
+        assert!(fan.get(name).abs() < 1e-9, "{name} {}", fan.get(name));
+    }
+}
+
+#[test]
+fn a_restored_state_continues_identically_in_memory_and_serialized() {
+    let fmu = Fmu::load("DuctedFan", "state");
+    let mut fan = hovering(&fmu, "fan");
+    // an elevator doublet of 1° through the mixing, in a wind from the west
+    let elevator = |fan: &common::Instance, de: f64| {
+        assert_eq!(fan.set_real("vane1_cmd", -de), fmi2OK);
+        assert_eq!(fan.set_real("vane3_cmd", de), fmi2OK);
+    };
+    assert_eq!(fan.set_real("wind_e", 2.0), fmi2OK);
+    elevator(&fan, 1f64.to_radians());
+    record(&mut fan, &fmu, 25, 0.01);
+    elevator(&fan, -1f64.to_radians());
+    record(&mut fan, &fmu, 10, 0.01);
+    let saved = fan.get_state();
+    let time = fan.time;
+    let first = record(&mut fan, &fmu, 200, 0.01);
+    let theta = first.last().unwrap()[4];
+    assert!(theta.abs() > 1e-3 && theta.abs() < 0.5, "theta {theta}");
+    assert!(
+        first.last().unwrap()[1] > 0.1,
+        "the wind did not carry it east"
+    );
+
+    assert_eq!(fan.set_state(saved), fmi2OK);
+    fan.time = time;
+    assert_eq!(record(&mut fan, &fmu, 200, 0.01), first, "fmi2SetFMUstate");
+
+    let bytes = fan.serialize(saved);
+    let mut other = fmu.instantiate("other");
+    let restored = other.deserialize(&bytes).expect("deserialize");
+    assert_eq!(other.set_state(restored), fmi2OK);
+    other.time = time;
+    assert_eq!(
+        record(&mut other, &fmu, 200, 0.01),
+        first,
+        "serialized state"
+    );
+    other.free_state(restored);
+    fan.free_state(saved);
+}
+
+#[test]
+fn bad_parameters_are_refused_naming_the_variable_and_its_range() {
+    let fmu = Fmu::load("DuctedFan", "values");
+    let mut fan = fmu.instantiate("fan");
+    assert_eq!(fan.set_real("mass", -1.0), fmi2Error);
+    let m = fan.last_message();
+    assert!(m.contains("mass") && m.contains("[0.001, inf] kg"), "{m}");
+    assert_eq!(fan.set_real("vane_limit", 2.0), fmi2Error);
+    assert!(fan.last_message().contains("vane_limit"));
+    assert_eq!(fan.set_real("motor_time_constant", 0.0), fmi2Error);
+    assert_eq!(fan.set_real("thrust_coefficient", f64::NAN), fmi2Error);
+    assert_eq!(fan.set_integer("trim_mode", 2), fmi2Error);
+    assert!(
+        fan.last_message().contains("trim_mode"),
+        "{}",
+        fan.last_message()
+    );
+    assert_eq!(fan.set_real("thrust", 10.0), fmi2Error, "an output");
+    assert_eq!(fan.set_real("rotor_speed_cmd", f64::INFINITY), fmi2Error);
+
+    // rotor_speed_0 above rotor_speed_max: refused at initialization, with the reason
+    assert_eq!(fan.setup(0.0), fmi2OK);
+    assert_eq!(fan.enter_init(), fmi2OK);
+    assert_eq!(fan.set_real("rotor_speed_0", 2000.0), fmi2OK);
+    assert_ne!(fan.exit_init(), fmi2OK);
+    assert!(
+        fan.last_message().contains("rotor_speed_max"),
+        "{}",
+        fan.last_message()
+    );
+    assert_eq!(fan.reset(), fmi2OK);
+    fan.initialize(&[("h_0", 5.0)], &[]);
+    assert_eq!(
+        fan.set_real("mass", 3.0),
+        fmi2Error,
+        "a fixed parameter after initialization"
+    );
+    fan.step(0.01);
+}
+
+#[test]
+fn by_default_it_rests_on_the_ground_and_a_vane_command_beyond_the_limit_is_saturated() {
+    let fmu = Fmu::load("DuctedFan", "default");
+    let mut fan = fmu.instantiate("fan");
+    fan.initialize(&[], &[]);
+    assert_eq!(fan.set_boolean("ground", false), fmi2Error, "fixed");
+    let h0 = fan.get("h");
+    assert!((fan.get("ground_force") - 2.5 * 9.80665).abs() < 1e-9);
+    assert_eq!(fan.set_real("vane2_cmd", 1.0), fmi2OK);
+    for _ in 0..100 {
+        fan.step(0.01);
+    }
+    assert!((fan.get("vane2") - 25f64.to_radians()).abs() < 1e-4);
+    assert!(fan.get("vane2") <= 0.4363 + 1e-12);
+    // the rotor is stopped: no flow over the vane, no force; nothing moves
+    assert_eq!(fan.get("h"), h0);
+    assert_eq!(fan.get("pos_n"), 0.0);
+}
+
+#[test]
+fn falling_through_the_ground_ends_the_step_with_an_error_and_a_saved_state_recovers() {
+    let fmu = Fmu::load("DuctedFan", "crash");
+    let mut fan = fmu.instantiate("fan");
+    fan.initialize(
+        &[
+            ("h_0", 40.0),
+            ("ground_stiffness", 5.0),
+            ("ground_damping", 0.0),
+        ],
+        &[("trim_mode", 0)],
+    );
+    let saved = fan.get_state();
+    let mut status = fmi2OK;
+    while status == fmi2OK && fan.time < 10.0 {
+        status = fan.do_step_at(fan.time, 0.01);
+        if status == fmi2OK {
+            fan.time += 0.01;
+        }
+    }
+    assert_eq!(status, fmi2Error);
+    assert!(
+        fan.last_message().contains("below the ground"),
+        "{}",
+        fan.last_message()
+    );
+    assert!(fan.get("h").is_finite());
+    assert_eq!(fan.set_state(saved), fmi2OK);
+    fan.time = 0.0;
+    fan.step(0.01);
+    fan.free_state(saved);
+}
