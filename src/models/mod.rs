@@ -1,2 +1,6 @@
 //! The models, one folder each.
+pub mod ductedfan;
 pub mod f16;
+pub mod fixedwing;
+pub mod sensors;
+pub mod wind;

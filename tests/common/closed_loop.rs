@@ -12,14 +12,20 @@ pub struct Block<M: Model> {
 
 impl<M: Model> Block<M> {
     pub fn new(parameters: &[(&str, f64)]) -> Self {
-        let mut block = Block { model: M::new(), values: Values::start(M::info().variables) };
+        let mut block = Block {
+            model: M::new(),
+            values: Values::start(M::info().variables),
+        };
         for (name, value) in parameters {
             block.set(name, *value);
         }
         block
     }
     pub fn vr(name: &str) -> usize {
-        M::info().variable(name).unwrap_or_else(|| panic!("{} has no {name}", M::info().identifier)).0
+        M::info()
+            .variable(name)
+            .unwrap_or_else(|| panic!("{} has no {name}", M::info().identifier))
+            .0
     }
     pub fn set(&mut self, name: &str, value: f64) {
         self.values.set_real(Self::vr(name) as u32, value);
@@ -32,7 +38,11 @@ impl<M: Model> Block<M> {
     }
     /// Sets every input of this block that `from` has an output of the same name.
     pub fn take_from<N: Model>(&mut self, from: &Block<N>) {
-        for v in M::info().variables.iter().filter(|v| v.causality == Causality::Input) {
+        for v in M::info()
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Input)
+        {
             if let Some((i, source)) = N::info().variable(v.name) {
                 if source.causality == Causality::Output {
                     if let Some(Value::Real(r)) = from.values.get(i) {
@@ -43,10 +53,13 @@ impl<M: Model> Block<M> {
         }
     }
     pub fn initialize(&mut self) {
-        self.model.initialize(0.0, &mut self.values, &Log::silent()).unwrap();
+        self.model
+            .initialize(0.0, &mut self.values, &Log::silent())
+            .unwrap();
     }
     pub fn step(&mut self, t: f64, h: f64) -> Result<(), String> {
-        self.model.do_step(t, h, &mut self.values).map_err(|e| format!("{} at t = {t}: {e}", M::info().identifier))
+        self.model
+            .do_step(t, h, &mut self.values)
+            .map_err(|e| format!("{} at t = {t}: {e}", M::info().identifier))
     }
 }
-

@@ -1,6 +1,7 @@
 //! The project's commands: `cargo xtask dist | demo | test | bench`.
 //!
-//! - `dist`: builds every FMU (release) and writes `dist/<ModelIdentifier>.fmu`.
+//! - `dist`: builds every FMU (release) and writes `dist/<ModelIdentifier>.fmu`, then the
+//!   systems of them as `dist/<System>.ssp`.
 //! - `demo`: sets up the Python environment (`.venv` with fmpy), builds `dist/`, runs the
 //!   scenarios with fmpy and writes results and figures under `out/`.
 //! - `test`: everything CI checks: Rust tests (physics, FMI layer, the built FMUs through a
@@ -9,6 +10,7 @@
 
 mod package;
 mod python;
+mod ssp;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
@@ -48,7 +50,7 @@ fn demo(root: &Path) -> Result<(), String> {
             .join(", ")
     );
     run(Command::new(&python).current_dir(root).args([
-        "python/demo_f16.py",
+        "python/demo.py",
         "--dist",
         "dist",
         "--out",

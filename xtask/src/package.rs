@@ -10,20 +10,48 @@ use flightfmu::fmi::{Causality, ModelInfo, Start, Variability};
 use crate::{cargo, run};
 
 /// One FMU: the cdylib crate that exports it, and its model.
-struct Fmu {
+pub struct Fmu {
     package: &'static str,
-    info: &'static ModelInfo,
+    pub info: &'static ModelInfo,
     /// HTML with a `<!-- VARIABLES -->` line where the variable table goes.
     documentation: &'static str,
 }
 
-const FMUS: &[Fmu] = &[Fmu {
-    package: "f16-fmu",
-    info: &flightfmu::models::f16::fmu::INFO,
-    documentation: "src/models/f16/documentation.html",
-}];
+pub const FMUS: &[Fmu] = &[
+    Fmu {
+        package: "f16-fmu",
+        info: &flightfmu::models::f16::fmu::INFO,
+        documentation: "src/models/f16/documentation.html",
+    },
+    Fmu {
+        package: "ductedfan-fmu",
+        info: &flightfmu::models::ductedfan::fmu::INFO,
+        documentation: "src/models/ductedfan/documentation.html",
+    },
+    Fmu {
+        package: "fixedwing-guidance-fmu",
+        info: &flightfmu::models::fixedwing::guidance_fmu::INFO,
+        documentation: "src/models/fixedwing/guidance.html",
+    },
+    Fmu {
+        package: "fixedwing-autopilot-fmu",
+        info: &flightfmu::models::fixedwing::autopilot_fmu::INFO,
+        documentation: "src/models/fixedwing/autopilot.html",
+    },
+    Fmu {
+        package: "sensors-fmu",
+        info: &flightfmu::models::sensors::fmu::INFO,
+        documentation: "src/models/sensors/documentation.html",
+    },
+    Fmu {
+        package: "wind-fmu",
+        info: &flightfmu::models::wind::fmu::INFO,
+        documentation: "src/models/wind/documentation.html",
+    },
+];
 
-/// Builds every FMU into `dist/`; returns their paths.
+/// Builds every FMU into `dist/`, then the systems of them (`dist/<System>.ssp`); returns
+/// the paths written.
 pub fn dist(root: &Path) -> Result<Vec<PathBuf>, String> {
     let mut build = Command::new(cargo());
     build
@@ -35,7 +63,12 @@ pub fn dist(root: &Path) -> Result<Vec<PathBuf>, String> {
     run(&mut build)?;
     let dist = root.join("dist");
     std::fs::create_dir_all(&dist).map_err(|e| format!("{}: {e}", dist.display()))?;
-    FMUS.iter().map(|fmu| package(root, fmu, &dist)).collect()
+    let mut built = FMUS
+        .iter()
+        .map(|fmu| package(root, fmu, &dist))
+        .collect::<Result<Vec<_>, _>>()?;
+    built.extend(crate::ssp::dist(&dist)?);
+    Ok(built)
 }
 
 fn package(root: &Path, fmu: &Fmu, dist: &Path) -> Result<PathBuf, String> {

@@ -113,8 +113,7 @@ impl Model for FixedWingAutopilot {
 
     fn initialize(&mut self, _time: f64, values: &mut Values, _log: &Log) -> Result<(), String> {
         let gains = gains(values);
-        let mut state = State::default();
-        state.yaw_rate_lowpass = values.real(V::R);
+        let mut state = State { yaw_rate_lowpass: values.real(V::R), ..State::default() };
         // A zero-length step: the commands that go with the inputs, integrators untouched.
         let commands = step(&mut state, &inputs(values), &gains, 0.0);
         *self = FixedWingAutopilot { gains: Some(gains), state };

@@ -6,44 +6,20 @@ import math
 import os
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from flightfmu.f16 import doublet, fly  # noqa: E402
+from flightfmu.plots import plt, save_csv, time_panels as plot  # noqa: E402
 
 DEG = 180.0 / math.pi
 
 
-def save_csv(path, rows):
-    np.savetxt(path, rows.view((float, len(rows.dtype.names))), delimiter=",", header=",".join(rows.dtype.names), comments="")
-
-
-def plot(path, rows, title, panels):
-    fig, axes = plt.subplots(len(panels), 1, figsize=(9, 2.1 * len(panels)), sharex=True)
-    for ax, (label, curves) in zip(axes, panels):
-        for name, scale, style in curves:
-            ax.plot(rows["time"], rows[name] * scale, style, label=name)
-        ax.set_ylabel(label)
-        ax.ticklabel_format(axis="y", useOffset=False)
-        ax.grid(True, alpha=0.3)
-        if len(curves) > 1:
-            ax.legend(loc="best", fontsize=8)
-    axes[-1].set_xlabel("time [s]")
-    fig.suptitle(title)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-
-
-def main():
+def main(args=None):
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--dist", default="dist")
     parser.add_argument("--out", default="out")
-    args = parser.parse_args()
+    args = parser.parse_args(args)
     os.makedirs(args.out, exist_ok=True)
     fmu = os.path.join(args.dist, "F16.fmu")
     written = []

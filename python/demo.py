@@ -1,0 +1,40 @@
+"""`cargo xtask demo`: the paper's scenarios flown with fmpy from the FMUs in dist/, results and
+figures under out/. Each scenario prints its measured figures and the files it wrote."""
+
+import argparse
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import demo_f16_open_loop  # noqa: E402
+from flightfmu import paper_path  # noqa: E402
+
+
+def fixed_wing(dist, out):
+    print("\n== The paper's F-16 path flight (Figs. 3-4): dist/F16PaperPath.ssp with the co-simulation runner")
+    rows = paper_path.fly(dist, progress=True)
+    print(paper_path.report(paper_path.figures(rows)))
+    written = paper_path.plot(rows, out)
+    print("\n== A path of our own (level turn, descent, climb) from paths/tour.path, same FMUs, no wind")
+    tour = paper_path.fly(dist, stop=100.0, progress=True, overrides={
+        "Guidance.path_file": os.path.abspath("paths/tour.path"), "F16.h_0": 1000.0, "Wind.step_speed": 0.0})
+    f = paper_path.figures(tour)
+    print(f"path error: largest {f['max_path_error']:.2f} m, rms {f['rms_path_error']:.2f} m")
+    written += paper_path.plot(tour, out, name="f16_tour", title="paths/tour.path")
+    return written
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--dist", default="dist")
+    parser.add_argument("--out", default="out")
+    args = parser.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    print("== F16.fmu open loop with fmpy: trimmed level flight, trimmed turn, elevator doublet")
+    demo_f16_open_loop.main(["--dist", args.dist, "--out", args.out])
+    written = fixed_wing(args.dist, args.out)
+    print("wrote:\n  " + "\n  ".join(os.path.abspath(p) for p in written))
+
+
+if __name__ == "__main__":
+    main()

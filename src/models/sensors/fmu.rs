@@ -1,0 +1,545 @@
+//! Sensors.fmu: one measurement chain per signal a controller uses (see the module above).
+//!
+//! The channel list below is the single source of truth: `sensor_channels!` expands it into
+//! the [`Channel`] enum and, for each channel `x`, the input `x_true`, the output `x` and the
+//! parameters `x_lag`, `x_bias`, `x_noise`, all in one variable table (grouped by kind, so the
+//! value reference of kind k of channel c is `GLOBALS + k·CHANNELS + c`).
+
+use super::{lag, wrap_angle, NormalStream};
+use crate::fmi::blob::{Reader, Writer};
+use crate::fmi::{Log, Model, ModelInfo, Values, Variable};
+
+macro_rules! sensor_channels {
+    ($($channel:ident: $name:literal, $unit:literal, $what:literal, $wraps:literal;)*) => {
+        /// A measured signal, named as the plant's output it measures.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        pub enum Channel { $($channel,)* }
+
+        impl Channel {
+            pub const ALL: &'static [Channel] = &[$(Channel::$channel,)*];
+
+            /// The output's name, which is also the plant output the input `<name>_true` reads.
+            pub const fn name(self) -> &'static str {
+                match self { $(Channel::$channel => $name,)* }
+            }
+
+            /// An angle that lives in (-π, π] and jumps at ±π.
+            pub const fn wraps(self) -> bool {
+                match self { $(Channel::$channel => $wraps,)* }
+            }
+        }
+
+        /// Every variable: the global parameters, then per kind (true input, measured output,
+        /// lag, bias, noise) one variable per channel in the order of [`Channel::ALL`].
+        pub const VARIABLES: &[Variable] = &[
+            Variable::integer_parameter("seed", 1, "Seed of the noise: the same seed gives the same noise; give each Sensors instance its own seed for independent noise"),
+            Variable::parameter("sample_period", "s", 0.0, "Sample-and-hold period, measured from the start time (0: a sample at every communication point)").range(0.0, f64::INFINITY),
+            $(Variable::input(concat!($name, "_true"), $unit, 0.0, concat!($what, ", true value (connect from the plant's ", $name, ")")),)*
+            $(Variable::output($name, $unit, concat!($what, ", measured (lagged, sampled, biased, noisy)")),)*
+            $(Variable::parameter(concat!($name, "_lag"), "s", 0.0, concat!("Time constant of the first-order lag of ", $name, " (0: none)")).range(0.0, f64::INFINITY),)*
+            $(Variable::parameter(concat!($name, "_bias"), $unit, 0.0, concat!("Constant bias added to ", $name)),)*
+            $(Variable::parameter(concat!($name, "_noise"), $unit, 0.0, concat!("Standard deviation of the white noise added to each sample of ", $name, " (0: none)")).range(0.0, f64::INFINITY),)*
+        ];
+    };
+}
+
+sensor_channels! {
+    Vt: "vt", "m/s", "True airspeed", false;
+    Alpha: "alpha", "rad", "Angle of attack", false;
+    Beta: "beta", "rad", "Sideslip angle", false;
+    Phi: "phi", "rad", "Roll angle, in (-pi, pi]", true;
+    Theta: "theta", "rad", "Pitch angle", false;
+    Psi: "psi", "rad", "Heading, in (-pi, pi]", true;
+    P: "p", "rad/s", "Roll rate, body x", false;
+    Q: "q", "rad/s", "Pitch rate, body y", false;
+    R: "r", "rad/s", "Yaw rate, body z", false;
+    PosN: "pos_n", "m", "Position north", false;
+    PosE: "pos_e", "m", "Position east", false;
+    H: "h", "m", "Altitude (positive up)", false;
+    VelN: "vel_n", "m/s", "Ground velocity north", false;
+    VelE: "vel_e", "m/s", "Ground velocity east", false;
+    VelD: "vel_d", "m/s", "Ground velocity down", false;
+    Ax: "ax", "m/s2", "Specific force, body x (accelerometer)", false;
+    Ay: "ay", "m/s2", "Specific force, body y (accelerometer)", false;
+    Az: "az", "m/s2", "Specific force, body z (accelerometer)", false;
+    Nz: "nz", "1", "Normal load factor", false;
+}
+
+/// The number of channels.
+pub const CHANNELS: usize = Channel::ALL.len();
+/// The global parameters before the per-channel variables: `seed`, `sample_period`.
+pub const GLOBALS: u32 = 2;
+const SEED: u32 = 0;
+const SAMPLE_PERIOD: u32 = 1;
+
+/// The per-channel kinds of variable, in the order of the table.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    True,
+    Measured,
+    Lag,
+    Bias,
+    Noise,
+}
+
+/// The value reference of `kind` of `channel`.
+pub const fn vr(kind: Kind, channel: Channel) -> u32 {
+    GLOBALS + kind as u32 * CHANNELS as u32 + channel as u32
+}
+
+pub static INFO: ModelInfo = ModelInfo {
+    identifier: "Sensors",
+    description: "Sensor dynamics for the signals flight controllers use: first-order lag, sample-and-hold, bias and seeded white noise per channel",
+    variables: VARIABLES,
+    start_time: 0.0,
+    stop_time: 60.0,
+    step_size: 0.01,
+};
+
+/// A sample instant this little (in sample periods) after a communication point counts as
+/// reached at it, so that rounding in `t0 + k·h` does not move a sample by a whole step.
+const SAMPLE_TOLERANCE: f64 = 1e-6;
+
+/// One channel's fixed parameters.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct ChannelConfig {
+    lag: f64,
+    bias: f64,
+    noise: f64,
+    wraps: bool,
+    stream: NormalStream,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Config {
+    channels: [ChannelConfig; CHANNELS],
+    /// 0: every communication point.
+    sample_period: f64,
+}
+
+impl Config {
+    fn from(values: &Values) -> Self {
+        let seed = values.integer(SEED) as i64;
+        let channels = std::array::from_fn(|i| {
+            let c = Channel::ALL[i];
+            ChannelConfig {
+                lag: values.real(vr(Kind::Lag, c)),
+                bias: values.real(vr(Kind::Bias, c)),
+                noise: values.real(vr(Kind::Noise, c)),
+                wraps: c.wraps(),
+                stream: NormalStream::new(seed, i as u64),
+            }
+        });
+        Config {
+            channels,
+            sample_period: values.real(SAMPLE_PERIOD),
+        }
+    }
+}
+
+#[derive(Clone, Debug)]
+pub struct Sensors {
+    config: Config,
+    /// The lag states: the true values seen through each channel's lag.
+    filtered: [f64; CHANNELS],
+    /// The measured values (the outputs), held between samples.
+    held: [f64; CHANNELS],
+    /// The index of the next sample, counted from the start time: it also indexes the noise,
+    /// so it is the whole state of the random number generator.
+    next_sample: u64,
+    start_time: f64,
+}
+
+fn true_values(values: &Values) -> [f64; CHANNELS] {
+    std::array::from_fn(|i| values.real(vr(Kind::True, Channel::ALL[i])))
+}
+
+impl Sensors {
+    /// Advances every lag by `dt` with the true values `u` held.
+    fn advance(&mut self, u: &[f64; CHANNELS], dt: f64) {
+        for ((y, u), c) in self.filtered.iter_mut().zip(u).zip(&self.config.channels) {
+            *y = lag(*y, *u, c.lag, dt, c.wraps);
+        }
+    }
+
+    /// Sample number `n` of the lagged values: bias and that sample's noise added.
+    fn sample(&mut self, n: u64) {
+        for ((held, y), c) in self
+            .held
+            .iter_mut()
+            .zip(&self.filtered)
+            .zip(&self.config.channels)
+        {
+            let noise = if c.noise > 0.0 {
+                c.noise * c.stream.normal(n)
+            } else {
+                0.0
+            };
+            let measured = y + c.bias + noise;
+            *held = if c.wraps {
+                wrap_angle(measured)
+            } else {
+                measured
+            };
+        }
+        self.next_sample = n + 1;
+    }
+
+    fn write_outputs(&self, values: &mut Values) {
+        for (c, held) in Channel::ALL.iter().zip(&self.held) {
+            values.set_real(vr(Kind::Measured, *c), *held);
+        }
+    }
+}
+
+impl Model for Sensors {
+    fn info() -> &'static ModelInfo {
+        &INFO
+    }
+
+    fn new() -> Self {
+        Sensors {
+            config: Config::from(&Values::start(VARIABLES)),
+            filtered: [0.0; CHANNELS],
+            held: [0.0; CHANNELS],
+            next_sample: 0,
+            start_time: 0.0,
+        }
+    }
+
+    /// The lags start in steady state at the true values; sample 0 is taken at the start.
+    fn initialize(&mut self, time: f64, values: &mut Values, _log: &Log) -> Result<(), String> {
+        self.config = Config::from(values);
+        self.start_time = time;
+        self.filtered = true_values(values);
+        self.sample(0);
+        self.write_outputs(values);
+        Ok(())
+    }
+
+    fn do_step(&mut self, time: f64, step: f64, values: &mut Values) -> Result<(), String> {
+        let u = true_values(values);
+        let end = time + step;
+        let period = self.config.sample_period;
+        if period <= 0.0 {
+            self.advance(&u, step);
+            self.sample(self.next_sample);
+        } else {
+            // The last sample instant t0 + n·T in (time, end]: only it sets the output, and
+            // the lag is exact for a held input, so it is advanced there in one go.
+            let last = ((end - self.start_time) / period + SAMPLE_TOLERANCE).floor();
+            if last >= self.next_sample as f64 {
+                let n = last as u64;
+                let at = (self.start_time + n as f64 * period).clamp(time, end);
+                self.advance(&u, at - time);
+                self.sample(n);
+                self.advance(&u, end - at);
+            } else {
+                self.advance(&u, step);
+            }
+        }
+        self.write_outputs(values);
+        Ok(())
+    }
+
+    fn save(&self, out: &mut Writer) {
+        out.f64s(&self.filtered);
+        out.f64s(&self.held);
+        out.u64(self.next_sample);
+        out.f64(self.start_time);
+    }
+
+    fn load(&mut self, input: &mut Reader, values: &Values) -> Result<(), String> {
+        let filtered = input.f64s(CHANNELS)?;
+        let held = input.f64s(CHANNELS)?;
+        let next_sample = input.u64()?;
+        let start_time = input.f64()?;
+        if filtered.iter().chain(&held).any(|v| !v.is_finite()) || !start_time.is_finite() {
+            return Err("the saved sensor state holds a non-finite number".into());
+        }
+        self.config = Config::from(values);
+        self.filtered.copy_from_slice(&filtered);
+        self.held.copy_from_slice(&held);
+        self.next_sample = next_sample;
+        self.start_time = start_time;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi::values::{check_set, SetPhase};
+    use crate::fmi::Value;
+
+    const H: f64 = 0.01;
+
+    /// A Sensors model with `parameters` set (by name, checked as an importer's set is).
+    fn sensors(parameters: &[(&str, Value)], inputs: &[(Channel, f64)]) -> (Sensors, Values) {
+        let mut values = Values::start(VARIABLES);
+        for (name, value) in parameters {
+            let (vr, _) = INFO
+                .variable(name)
+                .unwrap_or_else(|| panic!("no variable {name}"));
+            check_set(VARIABLES, vr as u32, value, SetPhase::BeforeStart).unwrap();
+            values.store(vr, value.clone());
+        }
+        for (c, u) in inputs {
+            values.set_real(vr(Kind::True, *c), *u);
+        }
+        let mut model = Sensors::new();
+        model.initialize(0.0, &mut values, &Log::silent()).unwrap();
+        (model, values)
+    }
+
+    fn set_all(values: &mut Values, u: f64) {
+        for c in Channel::ALL {
+            values.set_real(vr(Kind::True, *c), u);
+        }
+    }
+
+    fn measured(values: &Values, c: Channel) -> f64 {
+        values.real(vr(Kind::Measured, c))
+    }
+
+    /// `steps` communication steps from `t0`; the measured `c` after each.
+    fn run(
+        model: &mut Sensors,
+        values: &mut Values,
+        t0: f64,
+        steps: usize,
+        c: Channel,
+    ) -> Vec<f64> {
+        (0..steps)
+            .map(|k| {
+                model.do_step(t0 + k as f64 * H, H, values).unwrap();
+                measured(values, c)
+            })
+            .collect()
+    }
+
+    #[test]
+    fn every_channel_has_its_five_variables_at_the_documented_value_references() {
+        assert_eq!(VARIABLES.len(), GLOBALS as usize + 5 * CHANNELS);
+        for c in Channel::ALL {
+            let name = c.name();
+            for (kind, full) in [
+                (Kind::True, format!("{name}_true")),
+                (Kind::Measured, name.to_string()),
+                (Kind::Lag, format!("{name}_lag")),
+                (Kind::Bias, format!("{name}_bias")),
+                (Kind::Noise, format!("{name}_noise")),
+            ] {
+                assert_eq!(
+                    INFO.variable(&full).map(|(i, _)| i as u32),
+                    Some(vr(kind, *c)),
+                    "{full}"
+                );
+            }
+        }
+        assert_eq!(INFO.variable("seed").unwrap().0 as u32, SEED);
+        assert_eq!(
+            INFO.variable("sample_period").unwrap().0 as u32,
+            SAMPLE_PERIOD
+        );
+        let names: std::collections::HashSet<_> = VARIABLES.iter().map(|v| v.name).collect();
+        assert_eq!(names.len(), VARIABLES.len(), "names are unique");
+    }
+
+    #[test]
+    fn with_the_defaults_the_sensor_is_transparent() {
+        let (mut model, mut values) = sensors(&[], &[(Channel::Vt, 150.0), (Channel::Psi, -3.0)]);
+        assert_eq!(measured(&values, Channel::Vt), 150.0);
+        assert_eq!(measured(&values, Channel::Psi), -3.0);
+        for k in 0..100 {
+            let u = (k as f64 * 0.37).sin() * 3.0;
+            set_all(&mut values, u);
+            model.do_step(k as f64 * H, H, &mut values).unwrap();
+            for c in Channel::ALL {
+                assert_eq!(measured(&values, *c), u, "{}", c.name());
+            }
+        }
+    }
+
+    #[test]
+    fn a_lag_answers_a_step_as_1_minus_exp_of_t_over_tau() {
+        let tau = 0.5;
+        let (mut model, mut values) = sensors(&[("q_lag", Value::Real(tau))], &[]);
+        values.set_real(vr(Kind::True, Channel::Q), 1.0);
+        let response = run(&mut model, &mut values, 0.0, 200, Channel::Q);
+        for (k, y) in response.iter().enumerate() {
+            let t = (k + 1) as f64 * H;
+            assert!((y - (1.0 - (-t / tau).exp())).abs() < 1e-12, "t = {t}: {y}");
+        }
+        // Other channels are not lagged.
+        assert_eq!(measured(&values, Channel::P), 0.0);
+    }
+
+    #[test]
+    fn a_lagged_heading_crossing_pi_has_no_360_degree_transient() {
+        let (mut model, mut values) =
+            sensors(&[("psi_lag", Value::Real(0.2))], &[(Channel::Psi, 3.1)]);
+        values.set_real(vr(Kind::True, Channel::Psi), -3.1); // 0.083 rad further, across ±π
+        for y in run(&mut model, &mut values, 0.0, 300, Channel::Psi) {
+            assert!(y.abs() > 3.09, "psi went the long way round: {y}");
+        }
+        assert!((measured(&values, Channel::Psi) + 3.1).abs() < 1e-6);
+    }
+
+    #[test]
+    fn a_bias_is_added_and_an_angle_with_a_bias_stays_wrapped() {
+        let (mut model, mut values) = sensors(
+            &[
+                ("vt_bias", Value::Real(2.5)),
+                ("psi_bias", Value::Real(0.2)),
+            ],
+            &[(Channel::Vt, 100.0), (Channel::Psi, 3.0)],
+        );
+        assert_eq!(measured(&values, Channel::Vt), 102.5);
+        model.do_step(0.0, H, &mut values).unwrap();
+        assert_eq!(measured(&values, Channel::Vt), 102.5);
+        assert!((measured(&values, Channel::Psi) - (3.2 - std::f64::consts::TAU)).abs() < 1e-12);
+    }
+
+    fn noise_samples(seed: i32, steps: usize) -> Vec<f64> {
+        let (mut model, mut values) = sensors(
+            &[
+                ("h_noise", Value::Real(2.0)),
+                ("seed", Value::Integer(seed)),
+            ],
+            &[(Channel::H, 1000.0)],
+        );
+        run(&mut model, &mut values, 0.0, steps, Channel::H)
+    }
+
+    #[test]
+    fn noise_has_the_set_standard_deviation_and_zero_mean() {
+        let n = 50_000;
+        let xs = noise_samples(11, n);
+        let mean = xs.iter().sum::<f64>() / n as f64;
+        let std = (xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n as f64).sqrt();
+        assert!(
+            (mean - 1000.0).abs() < 5.0 * 2.0 / (n as f64).sqrt(),
+            "mean {mean}"
+        );
+        assert!((std - 2.0).abs() < 0.03, "std {std}");
+        let lag1 = xs
+            .windows(2)
+            .map(|w| (w[0] - mean) * (w[1] - mean))
+            .sum::<f64>()
+            / (n as f64 * std * std);
+        assert!(lag1.abs() < 0.025, "white: lag-1 correlation {lag1}");
+    }
+
+    #[test]
+    fn the_same_seed_gives_the_same_noise_and_another_seed_other_noise() {
+        assert_eq!(noise_samples(5, 500), noise_samples(5, 500));
+        let (a, b) = (noise_samples(5, 500), noise_samples(6, 500));
+        let same = a.iter().zip(&b).filter(|(x, y)| x == y).count();
+        assert_eq!(same, 0);
+    }
+
+    #[test]
+    fn channels_get_independent_noise() {
+        let (mut model, mut values) = sensors(
+            &[("p_noise", Value::Real(1.0)), ("q_noise", Value::Real(1.0))],
+            &[],
+        );
+        let n = 20_000;
+        let mut sum = 0.0;
+        for k in 0..n {
+            model.do_step(k as f64 * H, H, &mut values).unwrap();
+            sum += measured(&values, Channel::P) * measured(&values, Channel::Q);
+        }
+        assert!(
+            (sum / n as f64).abs() < 0.04,
+            "correlation {}",
+            sum / n as f64
+        );
+    }
+
+    #[test]
+    fn sample_and_hold_updates_only_at_multiples_of_the_period() {
+        let (mut model, mut values) = sensors(&[("sample_period", Value::Real(0.1))], &[]);
+        let mut last = measured(&values, Channel::PosN);
+        for k in 0..100 {
+            let t = k as f64 * H;
+            values.set_real(vr(Kind::True, Channel::PosN), t + H); // a ramp, the value at the end
+            model.do_step(t, H, &mut values).unwrap();
+            let y = measured(&values, Channel::PosN);
+            if (k + 1) % 10 == 0 {
+                assert!((y - (t + H)).abs() < 1e-12, "sample at t = {}: {y}", t + H);
+            } else {
+                assert_eq!(y, last, "held between samples, t = {}", t + H);
+            }
+            last = y;
+        }
+    }
+
+    #[test]
+    fn sampling_with_a_lag_samples_the_lag_at_the_sample_instant() {
+        // Communication step 0.25 s, samples every 0.1 s: the output at 0.25 is the lag at 0.2.
+        let tau = 0.3;
+        let (mut model, mut values) = sensors(
+            &[
+                ("sample_period", Value::Real(0.1)),
+                ("vt_lag", Value::Real(tau)),
+            ],
+            &[],
+        );
+        values.set_real(vr(Kind::True, Channel::Vt), 1.0);
+        model.do_step(0.0, 0.25, &mut values).unwrap();
+        assert!((measured(&values, Channel::Vt) - (1.0 - (-0.2f64 / tau).exp())).abs() < 1e-12);
+        model.do_step(0.25, 0.25, &mut values).unwrap();
+        assert!((measured(&values, Channel::Vt) - (1.0 - (-0.5f64 / tau).exp())).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_noise_of_a_sample_does_not_depend_on_the_communication_step() {
+        let parameters = [
+            ("sample_period", Value::Real(0.1)),
+            ("ax_noise", Value::Real(1.0)),
+        ];
+        let (mut fine, mut fine_values) = sensors(&parameters, &[]);
+        let (mut coarse, mut coarse_values) = sensors(&parameters, &[]);
+        for k in 0..10 {
+            fine.do_step(k as f64 * 0.01, 0.01, &mut fine_values)
+                .unwrap();
+        }
+        coarse.do_step(0.0, 0.05, &mut coarse_values).unwrap();
+        coarse.do_step(0.05, 0.05, &mut coarse_values).unwrap();
+        assert_eq!(
+            measured(&fine_values, Channel::Ax),
+            measured(&coarse_values, Channel::Ax)
+        );
+    }
+
+    #[test]
+    fn a_saved_and_loaded_state_continues_identically() {
+        let parameters = [
+            ("vt_noise", Value::Real(0.5)),
+            ("vt_lag", Value::Real(0.2)),
+            ("psi_lag", Value::Real(0.1)),
+            ("seed", Value::Integer(99)),
+        ];
+        let (mut model, mut values) = sensors(&parameters, &[(Channel::Vt, 150.0)]);
+        values.set_real(vr(Kind::True, Channel::Vt), 160.0);
+        run(&mut model, &mut values, 0.0, 37, Channel::Vt);
+        let mut saved = Writer::default();
+        model.save(&mut saved);
+        let bytes = saved.into_bytes();
+        let t = 37.0 * H;
+        let expected = run(&mut model.clone(), &mut values.clone(), t, 50, Channel::Vt);
+        let mut restored = Sensors::new();
+        restored.load(&mut Reader::new(&bytes), &values).unwrap();
+        assert_eq!(
+            run(&mut restored, &mut values, t, 50, Channel::Vt),
+            expected
+        );
+        assert!(expected.windows(2).all(|w| w[0] != w[1]), "the noise is on");
+        // A cut state is refused.
+        assert!(Sensors::new()
+            .load(&mut Reader::new(&bytes[..bytes.len() - 1]), &values)
+            .is_err());
+    }
+}
