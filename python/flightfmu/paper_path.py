@@ -25,7 +25,11 @@ def fly(dist: str = "dist", algorithm: str = "gauss-seidel", overrides: dict | N
 def figures(rows: np.ndarray) -> dict[str, float]:
     """The measured figures of a flight: path error, airspeed in the climb, heading after the
     wind step."""
-    t, error, vt = rows["time"], rows["Guidance.path_error"], rows["F16.vt"]
+    t, vt = rows["time"], rows["F16.vt"]
+    # The true distance from the aircraft to the nearest path point (the guidance's own
+    # path_error is measured with the sensors' noise).
+    error = np.sqrt((rows["F16.pos_n"] - rows["Guidance.path_n"]) ** 2 + (rows["F16.pos_e"] - rows["Guidance.path_e"]) ** 2
+                    + (rows["F16.h"] - rows["Guidance.path_h"]) ** 2)
     psi = np.degrees(rows["F16.psi"])
     low = int(np.argmin(vt))
     outside = np.nonzero(np.abs(vt[low:] - PATH_SPEED) > 2.0)[0]

@@ -36,6 +36,29 @@ pub fn systems() -> Vec<System> {
     vec![f16_open_loop(), f16_paper_path()]
 }
 
+/// Sensor dynamics of the F-16's loop: (channel, first-order lag s, white-noise standard
+/// deviation). The paper names sensor dynamics but gives no numbers; these are ours: a 20 ms
+/// lag on the attitude and rate gyros and the air data, and noise of the order of a small
+/// UAV-grade INS/GPS.
+const F16_SENSORS: &[(&str, f64, f64)] = &[
+    ("vt", 0.02, 0.2),
+    ("alpha", 0.02, 0.002),
+    ("beta", 0.02, 0.002),
+    ("phi", 0.02, 0.002),
+    ("theta", 0.02, 0.002),
+    ("psi", 0.02, 0.002),
+    ("p", 0.02, 0.002),
+    ("q", 0.02, 0.002),
+    ("r", 0.02, 0.002),
+    ("nz", 0.02, 0.01),
+    ("pos_n", 0.0, 0.5),
+    ("pos_e", 0.0, 0.5),
+    ("h", 0.0, 0.5),
+    ("vel_n", 0.0, 0.1),
+    ("vel_e", 0.0, 0.1),
+    ("vel_d", 0.0, 0.1),
+];
+
 /// What a fixed-wing guidance reads from the sensors.
 const GUIDANCE_INPUTS: &[&str] = &["pos_n", "pos_e", "h", "vel_n", "vel_e", "vel_d", "vt", "alpha", "beta", "phi", "theta", "psi"];
 
@@ -60,6 +83,8 @@ fn f16_paper_path() -> System {
     .connect_same_names("Sensors", "Autopilot", &["nz", "vt", "beta", "p", "q", "r"])
     .connect_same_names("F16", "Autopilot", &["trim_throttle", "trim_elevator"])
     .connect_same_names("Autopilot", "F16", &["throttle_cmd", "elevator_cmd", "aileron_cmd", "rudder_cmd"])
+    .set("Sensors.seed", 2024)
+    .sensor_dynamics("Sensors", F16_SENSORS)
     .set("F16.vt_0", 156.0)
     .set("F16.h_0", 0.0)
     .set("F16.psi_0", 0.0)
@@ -248,6 +273,13 @@ impl System {
         Channel::ALL.iter().fold(self, |s, c| {
             let x = c.name();
             s.connect(&format!("{plant}.{x}"), &format!("{sensors}.{x}_true"))
+        })
+    }
+
+    /// Lag and noise of each (channel, lag s, noise standard deviation) of a Sensors instance.
+    pub fn sensor_dynamics(self, sensors: &str, channels: &[(&str, f64, f64)]) -> Self {
+        channels.iter().fold(self, |s, (x, lag, noise)| {
+            s.set(&format!("{sensors}.{x}_lag"), *lag).set(&format!("{sensors}.{x}_noise"), *noise)
         })
     }
 
