@@ -188,7 +188,7 @@ impl Variable {
                 "-inf".into()
             }
         };
-        let unit = if self.unit.is_empty() {
+        let unit = if self.unit.is_empty() || self.unit == "1" {
             String::new()
         } else {
             format!(" {}", self.unit)

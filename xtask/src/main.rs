@@ -7,6 +7,7 @@
 //! - `test`: everything CI checks: Rust tests (physics, FMI layer, the built FMUs through a
 //!   Rust importer) and the Python tests (fmpy validate and simulate, libcosimpy).
 //! - `bench`: the benchmarks, printing time per RK4 step and per fmi2DoStep.
+//! - `run SYSTEM.ssp [options]`: the co-simulation runner (`python -m flightfmu.runner`).
 
 mod package;
 mod python;
@@ -25,8 +26,9 @@ fn main() -> ExitCode {
         Some("bench") => run(Command::new(cargo())
             .current_dir(&root)
             .args(["bench", "--bench", "f16"])),
+        Some("run") => simulate(&root, &args[1..]),
         _ => {
-            eprintln!("usage: cargo xtask <dist | demo | test | bench>");
+            eprintln!("usage: cargo xtask <dist | demo | test | bench | run SYSTEM.ssp [runner options]>");
             return ExitCode::from(2);
         }
     };
@@ -56,6 +58,15 @@ fn demo(root: &Path) -> Result<(), String> {
         "--out",
         "out",
     ]))
+}
+
+/// The co-simulation runner on an SSP, in the project's Python environment.
+fn simulate(root: &Path, args: &[String]) -> Result<(), String> {
+    let python = python::environment(root)?;
+    run(Command::new(&python)
+        .env("PYTHONPATH", root.join("python"))
+        .args(["-m", "flightfmu.runner"])
+        .args(args))
 }
 
 fn test(root: &Path) -> Result<(), String> {
