@@ -434,3 +434,39 @@ fn the_default_solver_step_is_accurate_against_a_much_finer_one() {
         "alpha {alpha} q {q} phi {phi} h {h}"
     );
 }
+
+#[test]
+fn log_categories_filter_the_messages_and_unknown_ones_are_refused() {
+    let fmu = Fmu::load("F16", "logging");
+    let mut f16 = fmu.instantiate("f16");
+    // Off: a refused call says nothing.
+    assert_eq!(f16.set_debug_logging(false, &[]), fmi2OK);
+    let before = f16.messages().len();
+    assert_eq!(f16.set_real("xcg", 9.0), fmi2Error);
+    assert_eq!(f16.messages().len(), before);
+    // Only errors on: the next refusal is logged, under its category.
+    assert_eq!(f16.set_debug_logging(true, &["logStatusError"]), fmi2OK);
+    assert_eq!(f16.set_real("xcg", 9.0), fmi2Error);
+    assert!(f16.last_message().contains("logStatusError: fmi2SetReal: xcg"), "{}", f16.last_message());
+    // Events on too: initialization reports the trim.
+    assert_eq!(f16.set_debug_logging(true, &["logEvents"]), fmi2OK);
+    f16.initialize(&[], &[]);
+    assert!(f16.messages().iter().any(|m| m.contains("logEvents") && m.contains("trim")), "{:?}", f16.messages());
+    assert_eq!(f16.set_debug_logging(true, &["logNonsense"]), fmi2Error);
+    assert!(f16.last_message().contains("logNonsense") && f16.last_message().contains("logEvents"));
+}
+
+#[test]
+fn the_status_functions_answer_as_the_standard_says() {
+    let fmu = Fmu::load("F16", "status");
+    let mut f16 = fmu.instantiate("f16");
+    assert_eq!(f16.do_step_status(), fmi2Error, "before initialization: wrong state");
+    f16.initialize(&[], &[]);
+    f16.step(0.01);
+    // No step is ever pending: the DoStep status is not available, and nothing to cancel.
+    assert_eq!(f16.do_step_status(), fmi2Discard);
+    assert_eq!(f16.terminated_status(), (fmi2OK, fmi2False));
+    assert_eq!(f16.cancel_step(), fmi2Error);
+    assert_eq!(f16.last_successful_time(), 0.01);
+    f16.step(0.01);
+}

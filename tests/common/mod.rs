@@ -63,6 +63,9 @@ type Deserialize =
     unsafe extern "C" fn(fmi2Component, *const fmi2Byte, usize, *mut fmi2FMUstate) -> fmi2Status;
 type RealStatus = unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Real) -> fmi2Status;
 type Free = unsafe extern "C" fn(fmi2Component);
+type DebugLogging = unsafe extern "C" fn(fmi2Component, fmi2Boolean, usize, *const fmi2String) -> fmi2Status;
+type Status = unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Status) -> fmi2Status;
+type BoolStatus = unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Boolean) -> fmi2Status;
 
 /// An unpacked FMU with its binary loaded.
 pub struct Fmu {
@@ -91,6 +94,10 @@ pub struct Fmu {
     serialize: Serialize,
     deserialize: Deserialize,
     real_status: RealStatus,
+    debug_logging: DebugLogging,
+    status: Status,
+    boolean_status: BoolStatus,
+    cancel_step: Status0,
 }
 
 pub fn dist_fmu(identifier: &str) -> PathBuf {
@@ -168,6 +175,10 @@ impl Fmu {
                 serialize: sym!(b"fmi2SerializeFMUstate"),
                 deserialize: sym!(b"fmi2DeSerializeFMUstate"),
                 real_status: sym!(b"fmi2GetRealStatus"),
+                debug_logging: sym!(b"fmi2SetDebugLogging"),
+                status: sym!(b"fmi2GetStatus"),
+                boolean_status: sym!(b"fmi2GetBooleanStatus"),
+                cancel_step: sym!(b"fmi2CancelStep"),
                 _library: library,
                 dir,
                 guid,
@@ -400,6 +411,23 @@ impl<'a> Instance<'a> {
             fmi2OK
         );
         t
+    }
+    pub fn set_debug_logging(&self, on: bool, categories: &[&str]) -> fmi2Status {
+        let names: Vec<CString> = categories.iter().map(|c| CString::new(*c).unwrap()).collect();
+        let pointers: Vec<fmi2String> = names.iter().map(|c| c.as_ptr()).collect();
+        unsafe { (self.fmu.debug_logging)(self.c, on as fmi2Boolean, pointers.len(), pointers.as_ptr()) }
+    }
+    pub fn do_step_status(&self) -> fmi2Status {
+        let mut s = 99;
+        unsafe { (self.fmu.status)(self.c, fmi2DoStepStatus, &mut s) }
+    }
+    pub fn terminated_status(&self) -> (fmi2Status, fmi2Boolean) {
+        let mut b = 7;
+        let status = unsafe { (self.fmu.boolean_status)(self.c, fmi2Terminated, &mut b) };
+        (status, b)
+    }
+    pub fn cancel_step(&self) -> fmi2Status {
+        unsafe { (self.fmu.cancel_step)(self.c) }
     }
     pub fn get_state(&self) -> fmi2FMUstate {
         let mut s: fmi2FMUstate = std::ptr::null_mut();
