@@ -12,6 +12,8 @@ fn all() -> Vec<&'static ModelInfo> {
         &fixedwing::autopilot_fmu::INFO,
         &sensors::fmu::INFO,
         &wind::fmu::INFO,
+        &vtol::attitude_fmu::INFO,
+        &vtol::guidance_fmu::INFO,
     ]
 }
 

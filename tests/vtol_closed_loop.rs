@@ -12,7 +12,13 @@ use common::closed_loop::Block;
 use flightfmu::models::ductedfan::DuctedFan;
 use flightfmu::models::vtol::{VtolAttitude, VtolGuidance};
 
-const H: f64 = 0.01;
+/// The communication step, s (`STEP=0.005` to try another).
+fn step_size() -> f64 {
+    std::env::var("STEP")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(0.01)
+}
 
 fn tuning(name: &str) -> Vec<(String, f64)> {
     std::env::var(name)
@@ -73,22 +79,27 @@ impl Loop {
         attitude.take_from(&plant);
         attitude.take_from(&guidance);
         attitude.initialize();
-        Loop { plant, guidance, attitude, wind }
+        Loop {
+            plant,
+            guidance,
+            attitude,
+            wind,
+        }
     }
 
     fn step(&mut self, t: f64) -> Result<Sample, String> {
         self.plant.take_from(&self.attitude);
         self.plant.set("wind_n", self.wind.0);
         self.plant.set("wind_e", self.wind.1);
-        self.plant.step(t, H)?;
+        self.plant.step(t, step_size())?;
         self.guidance.take_from(&self.plant);
-        self.guidance.step(t, H)?;
+        self.guidance.step(t, step_size())?;
         self.attitude.take_from(&self.plant);
         self.attitude.take_from(&self.guidance);
-        self.attitude.step(t, H)?;
+        self.attitude.step(t, step_size())?;
         let (p, g) = (&self.plant, &self.guidance);
         let s = Sample {
-            t: t + H,
+            t: t + step_size(),
             phi: p.get("phi"),
             theta: p.get("theta"),
             psi: p.get("psi"),
@@ -102,11 +113,23 @@ impl Loop {
             landed: g.get("landed"),
             distance: g.get("distance_to_target"),
             target_h: g.get("target_h"),
-            vanes_max: ["vane1", "vane2", "vane3", "vane4"].iter().map(|v| p.get(v).abs()).fold(0.0, f64::max),
+            vanes_max: ["vane1", "vane2", "vane3", "vane4"]
+                .iter()
+                .map(|v| p.get(v).abs())
+                .fold(0.0, f64::max),
         };
-        let every: i64 = std::env::var("TRACE").ok().and_then(|v| v.parse().ok()).unwrap_or(25);
-        let from: f64 = std::env::var("TRACE_FROM").ok().and_then(|v| v.parse().ok()).unwrap_or(0.0);
-        if std::env::var("TRACE").is_ok() && s.t >= from && (s.t * 100.0).round() as i64 % every == 0 {
+        let every: i64 = std::env::var("TRACE")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(25);
+        let from: f64 = std::env::var("TRACE_FROM")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(0.0);
+        if std::env::var("TRACE").is_ok()
+            && s.t >= from
+            && (s.t * 100.0).round() as i64 % every == 0
+        {
             let a = &self.attitude;
             println!(
                 "t {:6.2} ph {:2.0} l {:1.0} n {:6.2} e {:6.2} h {:6.2} dist {:5.2} vn {:5.2}/{:5.2} ve {:5.2}/{:5.2} th {:6.2}/{:6.2} phi {:6.2}/{:6.2} psi {:6.2} de {:6.2} da {:6.2} dr {:6.2} w {:6.1} gf {:5.1}",
@@ -121,22 +144,36 @@ impl Loop {
     }
 
     fn fly(&mut self, seconds: f64) -> Vec<Sample> {
-        (0..(seconds / H).round() as usize)
-            .map(|k| self.step(k as f64 * H).unwrap_or_else(|e| panic!("{e}")))
+        let h = step_size();
+        (0..(seconds / h).round() as usize)
+            .map(|k| self.step(k as f64 * h).unwrap_or_else(|e| panic!("{e}")))
             .collect()
     }
 }
 
 /// Rise time to 90 % and overshoot (fraction of the step) of `signal` stepping from `from` to
 /// `to` at `t0`, judged until `t1`.
-fn step_response(flight: &[Sample], signal: impl Fn(&Sample) -> f64, t0: f64, t1: f64, from: f64, to: f64) -> (f64, f64) {
-    let window: Vec<&Sample> = flight.iter().filter(|s| s.t > t0 + 1e-9 && s.t <= t1 + 1e-9).collect();
+fn step_response(
+    flight: &[Sample],
+    signal: impl Fn(&Sample) -> f64,
+    t0: f64,
+    t1: f64,
+    from: f64,
+    to: f64,
+) -> (f64, f64) {
+    let window: Vec<&Sample> = flight
+        .iter()
+        .filter(|s| s.t > t0 + 1e-9 && s.t <= t1 + 1e-9)
+        .collect();
     let step = to - from;
     let rise = window
         .iter()
         .find(|s| (signal(s) - from) / step >= 0.9)
         .map_or(f64::INFINITY, |s| s.t - t0);
-    let peak = window.iter().map(|s| (signal(s) - from) / step).fold(f64::NEG_INFINITY, f64::max);
+    let peak = window
+        .iter()
+        .map(|s| (signal(s) - from) / step)
+        .fold(f64::NEG_INFINITY, f64::max);
     (rise, peak - 1.0)
 }
 
@@ -157,10 +194,18 @@ fn the_papers_attitude_scenario_steps_pitch_and_roll_quickly_holding_altitude_an
     let (pitch_back, pitch_back_overshoot) = step_response(&f, |s| s.theta, 5.0, 9.0, deg, 0.0);
     let (roll_back, roll_back_overshoot) = step_response(&f, |s| s.phi, 9.0, 15.0, deg, 0.0);
     let altitude = f.iter().map(|s| s.h.abs()).fold(0.0, f64::max);
-    let yaw = f.iter().map(|s| s.psi.abs()).fold(0.0, f64::max).to_degrees();
+    let yaw = f
+        .iter()
+        .map(|s| s.psi.abs())
+        .fold(0.0, f64::max)
+        .to_degrees();
     // how well each attitude is held once reached
     let held = |signal: fn(&Sample) -> f64, a: f64, b: f64, value: f64| {
-        f.iter().filter(|s| s.t > a && s.t <= b).map(|s| (signal(s) - value).abs()).fold(0.0, f64::max).to_degrees()
+        f.iter()
+            .filter(|s| s.t > a && s.t <= b)
+            .map(|s| (signal(s) - value).abs())
+            .fold(0.0, f64::max)
+            .to_degrees()
     };
     let pitch_hold = held(|s| s.theta, 1.0, 5.0, deg);
     let roll_hold = held(|s| s.phi, 6.0, 9.0, deg);
@@ -177,13 +222,29 @@ fn the_papers_attitude_scenario_steps_pitch_and_roll_quickly_holding_altitude_an
         "                largest altitude deviation {altitude:.3} m, largest yaw deviation {yaw:.3} deg; moved to ({:.2}, {:.2}) m; largest vane {:.1} deg",
         end.pos_n, end.pos_e, f.iter().map(|s| s.vanes_max).fold(0.0, f64::max).to_degrees()
     );
-    assert!(pitch_rise < 0.5 && roll_rise < 0.5, "rise times {pitch_rise} s, {roll_rise} s");
-    assert!(pitch_overshoot < 0.1 && roll_overshoot < 0.1, "overshoots {pitch_overshoot}, {roll_overshoot}");
-    assert!(pitch_back < 0.5 && roll_back < 0.5 && pitch_back_overshoot < 0.1 && roll_back_overshoot < 0.1);
+    assert!(
+        pitch_rise < 0.5 && roll_rise < 0.5,
+        "rise times {pitch_rise} s, {roll_rise} s"
+    );
+    assert!(
+        pitch_overshoot < 0.1 && roll_overshoot < 0.1,
+        "overshoots {pitch_overshoot}, {roll_overshoot}"
+    );
+    assert!(
+        pitch_back < 0.5
+            && roll_back < 0.5
+            && pitch_back_overshoot < 0.1
+            && roll_back_overshoot < 0.1
+    );
     assert!(altitude < 0.2, "altitude deviation {altitude} m");
     assert!(yaw < 1.0, "yaw deviation {yaw} deg");
     // pitched nose up it went backwards (south), rolled right it went right (east)
-    assert!(end.pos_n < -1.0 && end.pos_e > 1.0, "({}, {})", end.pos_n, end.pos_e);
+    assert!(
+        end.pos_n < -1.0 && end.pos_e > 1.0,
+        "({}, {})",
+        end.pos_n,
+        end.pos_e
+    );
 }
 
 const SQUARE: &str = "\
@@ -205,17 +266,29 @@ land
 
 #[test]
 fn the_square_mission_in_a_wind_hovers_on_its_waypoints_and_lands_softly() {
-    // on the ground at 0 m with the rotor stopped; a 3 m/s wind from the north
-    let mut flight = Loop::new(&[], SQUARE, (-3.0, 0.0));
-    let f = flight.fly(140.0);
+    // on the ground at 0 m with the rotor stopped; a 3 m/s wind from the north (`WIND=n,e` to
+    // try another)
+    let wind = std::env::var("WIND").ok().map_or((-3.0, 0.0), |w| {
+        let (n, e) = w.split_once(',').unwrap();
+        (n.parse().unwrap(), e.parse().unwrap())
+    });
+    let mut flight = Loop::new(&[], SQUARE, wind);
+    let f = flight.fly(100.0);
     // the hover items are the 3rd, 5th, ... (speed is no item): phases 3, 5, 7, 9 and 11
     let mut worst_hover: f64 = 0.0;
     for (corner, phase) in [3.0, 5.0, 7.0, 9.0, 11.0].iter().enumerate() {
         let hover: Vec<&Sample> = f.iter().filter(|s| s.phase == *phase).collect();
-        assert!(!hover.is_empty(), "never hovered at waypoint {}", corner + 1);
+        assert!(
+            !hover.is_empty(),
+            "never hovered at waypoint {}",
+            corner + 1
+        );
         let distance = hover.iter().map(|s| s.distance).fold(0.0, f64::max);
-        let altitude = hover.iter().map(|s| (s.h - s.target_h).abs()).fold(0.0, f64::max);
-        let duration = hover.last().unwrap().t - hover[0].t + H;
+        let altitude = hover
+            .iter()
+            .map(|s| (s.h - s.target_h).abs())
+            .fold(0.0, f64::max);
+        let duration = hover.last().unwrap().t - hover[0].t + step_size();
         println!(
             "waypoint {}: reached at {:5.1} s, hovered {duration:.2} s within {distance:.3} m of it, altitude within {altitude:.3} m",
             corner + 1,
@@ -228,24 +301,69 @@ fn the_square_mission_in_a_wind_hovers_on_its_waypoints_and_lands_softly() {
         .find(|w| w[0].ground_force == 0.0 && w[1].ground_force > 0.0 && w[1].t > 5.0)
         .map(|w| w[1])
         .expect("never touched down");
-    let landed = f.iter().find(|s| s.landed == 1.0).expect("no touchdown detected");
+    let landed = f
+        .iter()
+        .find(|s| s.landed == 1.0)
+        .expect("no touchdown detected");
     let end = f.last().unwrap();
-    let bounced = f.iter().any(|s| s.t > touchdown.t + 0.5 && s.ground_force == 0.0);
-    let tilt = f.iter().map(|s| s.theta.abs().max(s.phi.abs())).fold(0.0, f64::max).to_degrees();
+    let bounced = f
+        .iter()
+        .any(|s| s.t > touchdown.t + 0.5 && s.ground_force == 0.0);
+    let airborne = |s: &&Sample| s.t > 2.0 && s.t < touchdown.t;
+    let tilt = f
+        .iter()
+        .filter(airborne)
+        .map(|s| s.theta.abs().max(s.phi.abs()))
+        .fold(0.0, f64::max)
+        .to_degrees();
+    let yaw = f
+        .iter()
+        .filter(airborne)
+        .map(|s| s.psi.abs())
+        .fold(0.0, f64::max)
+        .to_degrees();
+    let tilt_of = |s: &Sample| s.theta.abs().max(s.phi.abs()).to_degrees();
+    let at_touchdown = tilt_of(&touchdown);
+    let after = f
+        .iter()
+        .filter(|s| s.t > touchdown.t)
+        .map(tilt_of)
+        .fold(0.0, f64::max);
     println!(
-        "touchdown at {:.1} s at {:.3} m/s, {:.2} m from home; landed detected at {:.1} s; rotor {:.0} rad/s at the end; largest tilt {tilt:.1} deg, largest vane {:.1} deg",
+        "touchdown at {:.1} s at {:.3} m/s, {:.2} m from home; landed detected {:.2} s later; rests {:.2} m from home; tilted {at_touchdown:.1} deg (into the wind) at the touchdown, at most {after:.1} deg after it; rotor {:.0} rad/s at the end",
         touchdown.t,
         -touchdown.climb,
         touchdown.pos_n.hypot(touchdown.pos_e),
-        landed.t,
+        landed.t - touchdown.t,
+        end.pos_n.hypot(end.pos_e),
         end.rotor_speed,
+    );
+    println!(
+        "in flight: largest tilt {tilt:.1} deg, largest heading deviation {yaw:.1} deg, largest vane {:.1} deg",
         f.iter().map(|s| s.vanes_max).fold(0.0, f64::max).to_degrees()
     );
     assert!(worst_hover < 0.5, "hovered {worst_hover} m from a waypoint");
-    assert!(-touchdown.climb < 0.5, "touchdown at {} m/s", -touchdown.climb);
+    assert!(
+        -touchdown.climb < 0.5,
+        "touchdown at {} m/s",
+        -touchdown.climb
+    );
     assert!(!bounced, "bounced");
-    assert!(end.rotor_speed < 0.6 * 1032.0, "rotor still at {} rad/s", end.rotor_speed);
     assert!(touchdown.pos_n.hypot(touchdown.pos_e) < 0.5);
+    // it stays upright on its legs where it touched down, the rotor stopped
+    assert!(
+        after < at_touchdown + 3.0
+            && end.theta.abs() < 2f64.to_radians()
+            && end.phi.abs() < 2f64.to_radians(),
+        "tipped: {after} deg"
+    );
+    assert!(end.pos_n.hypot(end.pos_e) < 0.5 && end.ground_force > 0.0);
+    assert!(
+        end.rotor_speed < 0.1 * 1032.0,
+        "rotor still at {} rad/s",
+        end.rotor_speed
+    );
+    assert!(yaw < 10.0, "heading off by {yaw} deg");
 }
 
 /// Attitude gains for the paper's scenario, for tuning: `cargo test --release --test
@@ -265,8 +383,17 @@ fn tune_attitude() {
                 let (rr, ro) = step_response(&f, |s| s.phi, 5.0, 9.0, 0.0, deg);
                 let (pb, pbo) = step_response(&f, |s| s.theta, 5.0, 9.0, deg, 0.0);
                 let (rb, rbo) = step_response(&f, |s| s.phi, 9.0, 15.0, deg, 0.0);
-                let hold = f.iter().filter(|s| s.t > 1.0 && s.t <= 5.0).map(|s| (s.theta - deg).abs()).fold(0.0, f64::max).to_degrees();
-                let yaw = f.iter().map(|s| s.psi.abs()).fold(0.0, f64::max).to_degrees();
+                let hold = f
+                    .iter()
+                    .filter(|s| s.t > 1.0 && s.t <= 5.0)
+                    .map(|s| (s.theta - deg).abs())
+                    .fold(0.0, f64::max)
+                    .to_degrees();
+                let yaw = f
+                    .iter()
+                    .map(|s| s.psi.abs())
+                    .fold(0.0, f64::max)
+                    .to_degrees();
                 println!("angle {angle} rate {rate} ki {ki}: pitch {pr:.2} s {:4.1} %, back {pb:.2} s {:4.1} %; roll {rr:.2} s {:4.1} %, back {rb:.2} s {:4.1} %; pitch hold {hold:.2} deg, yaw {yaw:.2} deg",
                     po * 100.0, pbo * 100.0, ro * 100.0, rbo * 100.0);
             }

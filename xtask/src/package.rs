@@ -48,6 +48,16 @@ pub const FMUS: &[Fmu] = &[
         info: &flightfmu::models::wind::fmu::INFO,
         documentation: "src/models/wind/documentation.html",
     },
+    Fmu {
+        package: "vtol-guidance-fmu",
+        info: &flightfmu::models::vtol::guidance_fmu::INFO,
+        documentation: "src/models/vtol/guidance.html",
+    },
+    Fmu {
+        package: "vtol-attitude-fmu",
+        info: &flightfmu::models::vtol::attitude_fmu::INFO,
+        documentation: "src/models/vtol/attitude.html",
+    },
 ];
 
 /// Builds every FMU into `dist/`, then the systems of them (`dist/<System>.ssp`); returns

@@ -1,0 +1,746 @@
+//! The VTOL flight-path and velocity controller (the paper's Fig. 8, upper layer; the part the
+//! paper left unfinished): flies a [`Mission`] and commands pitch, roll, yaw and altitude to
+//! an attitude and altitude controller.
+//!
+//! - **Position → velocity.** A goto flies the straight leg from the previous target to its
+//!   waypoint: along the leg at the leg speed, slowing down near its end on the square-root
+//!   profile v = √(2 a (d − a/(2k²))) that brakes at `max_accel` a, linear (v = k d,
+//!   k = `position_gain`) within a/k² of the end; the cross-track error is fed back at k; the
+//!   command is limited to the leg speed. Hovering (and every item that does not move) holds
+//!   the target position with the same law. The velocity command changes at most at
+//!   `max_accel`, so a leg starts smoothly.
+//! - **Velocity → acceleration**: PI on the ground-velocity error, plus the velocity
+//!   command's own rate and a drag feed-forward ∝ the velocity command (the momentum drag
+//!   makes the vehicle's speed decay with a time constant of about m/ṁ), limited in
+//!   magnitude to g tan(max_tilt) without turning it.
+//! - **Acceleration → tilt.** The horizontal acceleration in the heading frame (the NED
+//!   acceleration rotated by −ψ) needs θ = −atan(a_x/g) (nose down to go forward: a ducted
+//!   fan pitched nose up moves backwards) and φ = atan(a_y cos θ/g) (roll right to go right).
+//! - **Altitude and heading** profiles: the altitude command moves toward the item's altitude
+//!   at the item's vertical rate, that rate changing at most at `vertical_accel` and braking
+//!   on the square-root profile (linear at `vertical_gain` near the end); the rate is given to
+//!   the altitude controller as a feed-forward. The heading command turns toward the item's
+//!   heading at `yaw_rate`.
+//! - **Takeoff** holds the tilt commands at zero until `liftoff_height` above where it began;
+//!   **land** descends at `climb_rate` toward `flare_height` above the start altitude (the
+//!   ground, if it started there), at the land rate plus 1/s × the height above it when that
+//!   is less, then at the land rate, and detects the touchdown when, once it has
+//!   been descending at half the land rate or more, the altitude stays `touchdown_margin`
+//!   above its command while the vertical speed is below `touchdown_speed` for
+//!   `touchdown_time`; landed, it commands the altitude `landed_depth`
+//!   below the ground and the tilt to zero, so the altitude controller takes the rotor down.
+
+use nalgebra::Vector2;
+
+use super::attitude::wrap_pi;
+use super::mission::{Item, Mission};
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Gains {
+    /// Default horizontal speed of a goto, m/s.
+    pub speed: f64,
+    /// Default vertical speed of takeoffs and altitude changes, m/s; the altitude profile's
+    /// largest rate of change of climb rate, m/s², and its climb rate per m still to go near
+    /// its end, 1/s.
+    pub climb_rate: f64,
+    pub vertical_accel: f64,
+    pub vertical_gain: f64,
+    /// Default touchdown descent rate of land, m/s.
+    pub land_rate: f64,
+    /// Height above the start altitude where the landing slows to the land rate, m.
+    pub flare_height: f64,
+    /// Heading command rate, rad/s.
+    pub yaw_rate: f64,
+    /// Velocity command per m of position error, 1/s.
+    pub position_gain: f64,
+    /// Largest rate of change of the velocity command and braking of the approach, m/s².
+    pub max_accel: f64,
+    /// Acceleration command per m/s of velocity error, 1/s, and per m of its integral, 1/s².
+    pub velocity_gain: f64,
+    pub velocity_integral_gain: f64,
+    /// Bound of the velocity integrator, m/s².
+    pub velocity_integral_limit: f64,
+    /// Acceleration feed-forward per m/s of velocity command, 1/s.
+    pub drag_feedforward: f64,
+    /// Largest tilt command, rad.
+    pub max_tilt: f64,
+    /// A goto is reached within this horizontal distance (m), altitude error (m) and ground
+    /// speed (m/s); a yaw within this heading error (rad).
+    pub arrival_radius: f64,
+    pub arrival_height: f64,
+    pub arrival_speed: f64,
+    pub yaw_tolerance: f64,
+    /// Height above its start at which a takeoff begins to control its position, m.
+    pub liftoff_height: f64,
+    /// Touchdown detection (see the module doc), m, m/s, s; altitude command below the
+    /// vehicle once landed, m.
+    pub touchdown_margin: f64,
+    pub touchdown_speed: f64,
+    pub touchdown_time: f64,
+    pub landed_depth: f64,
+    pub gravity: f64,
+}
+
+/// What the guidance measures: position (north, east, altitude up), ground velocity (north,
+/// east, down) and heading.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Inputs {
+    pub pos_n: f64,
+    pub pos_e: f64,
+    pub h: f64,
+    pub vel_n: f64,
+    pub vel_e: f64,
+    pub vel_d: f64,
+    pub psi: f64,
+}
+
+/// The guidance's memory.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct State {
+    /// Index of the item being flown; the number of items once the mission is complete.
+    pub item: usize,
+    /// When the item began, s.
+    pub item_start: f64,
+    /// Target position (north, east) and where the leg to it began.
+    pub target: Vector2<f64>,
+    pub leg_start: Vector2<f64>,
+    /// Altitude the profile moves to, and the profile (the altitude command), m, and its climb
+    /// rate, m/s.
+    pub target_h: f64,
+    pub h_cmd: f64,
+    pub climb_rate: f64,
+    /// Heading the profile turns to, and the heading command, rad.
+    pub target_psi: f64,
+    pub psi_cmd: f64,
+    /// Integral of the velocity error (its acceleration command), m/s².
+    pub velocity_integral: Vector2<f64>,
+    /// The acceleration-limited ground velocity command, m/s.
+    pub velocity_cmd: Vector2<f64>,
+    /// Altitude at the start of the item (takeoff) and of the whole flight (land), m.
+    pub item_start_h: f64,
+    pub home_h: f64,
+    /// How long the touchdown condition has held, s; whether the landing has been descending
+    /// (so a stop means the ground); whether the vehicle has landed.
+    pub touchdown_timer: f64,
+    pub descending: bool,
+    pub landed: bool,
+}
+
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Commands {
+    pub phi: f64,
+    pub theta: f64,
+    pub psi: f64,
+    pub h: f64,
+    /// Rate of the altitude command, m/s.
+    pub climb_rate: f64,
+    pub velocity: Vector2<f64>,
+}
+
+impl State {
+    /// The state at the start of a mission, at the vehicle's present position and heading.
+    pub fn start(mission: &Mission, u: &Inputs, time: f64) -> State {
+        let here = Vector2::new(u.pos_n, u.pos_e);
+        let mut state = State {
+            item: 0,
+            item_start: time,
+            target: here,
+            leg_start: here,
+            target_h: u.h,
+            h_cmd: u.h,
+            climb_rate: 0.0,
+            target_psi: u.psi,
+            psi_cmd: u.psi,
+            velocity_integral: Vector2::zeros(),
+            velocity_cmd: Vector2::new(u.vel_n, u.vel_e),
+            item_start_h: u.h,
+            home_h: u.h,
+            touchdown_timer: 0.0,
+            descending: false,
+            landed: false,
+        };
+        state.begin(mission, u, time);
+        state
+    }
+
+    /// Sets up the item `self.item` beginning at `time`.
+    fn begin(&mut self, mission: &Mission, u: &Inputs, time: f64) {
+        self.item_start = time;
+        self.item_start_h = u.h;
+        self.touchdown_timer = 0.0;
+        self.descending = false;
+        self.leg_start = self.target;
+        match mission.items.get(self.item) {
+            Some(Item::Takeoff { altitude, .. }) => self.target_h = *altitude,
+            Some(Item::Goto {
+                north,
+                east,
+                altitude,
+                ..
+            }) => {
+                self.target = Vector2::new(*north, *east);
+                self.target_h = *altitude;
+            }
+            Some(Item::Yaw { heading }) => self.target_psi = wrap_pi(*heading),
+            Some(Item::Attitude { yaw, altitude, .. }) => {
+                if let Some(y) = yaw {
+                    self.target_psi = wrap_pi(*y);
+                }
+                if let Some(a) = altitude {
+                    self.target_h = *a;
+                }
+            }
+            Some(Item::Land { .. }) | Some(Item::Hover { .. }) | None => {}
+        }
+    }
+
+    /// Ends the item being flown; the next begins.
+    fn finish(&mut self, mission: &Mission, u: &Inputs, time: f64) {
+        match mission.items.get(self.item) {
+            // an open attitude schedule has taken the vehicle somewhere: hold it there
+            Some(Item::Attitude { .. }) => {
+                self.target = Vector2::new(u.pos_n, u.pos_e);
+                self.velocity_integral = Vector2::zeros();
+            }
+            // back to flying from where it landed
+            Some(Item::Land { .. }) => {
+                self.landed = false;
+                self.h_cmd = u.h;
+                self.target_h = u.h;
+                self.climb_rate = 0.0;
+                self.velocity_integral = Vector2::zeros();
+            }
+            _ => {}
+        }
+        self.item += 1;
+        self.begin(mission, u, time);
+    }
+
+    /// Whether the item being flown is done at `time`.
+    fn done(&self, mission: &Mission, u: &Inputs, g: &Gains, time: f64) -> bool {
+        let elapsed = time - self.item_start;
+        let at_altitude =
+            (u.h - self.target_h).abs() < g.arrival_height && self.h_cmd == self.target_h;
+        let distance = length(self.target - Vector2::new(u.pos_n, u.pos_e));
+        let speed = length(Vector2::new(u.vel_n, u.vel_e));
+        match mission.items.get(self.item) {
+            Some(Item::Takeoff { .. }) => at_altitude,
+            Some(Item::Goto { .. }) => {
+                at_altitude && distance < g.arrival_radius && speed < g.arrival_speed
+            }
+            Some(Item::Hover { duration }) => elapsed >= *duration,
+            Some(Item::Yaw { .. }) => {
+                self.psi_cmd == self.target_psi
+                    && wrap_pi(u.psi - self.target_psi).abs() < g.yaw_tolerance
+            }
+            // the last land is never done: the vehicle stays on the ground
+            Some(Item::Land { .. }) => {
+                self.landed
+                    && self.item + 1 < mission.items.len()
+                    && self.touchdown_timer >= g.touchdown_time
+            }
+            Some(Item::Attitude { duration, .. }) => elapsed >= *duration,
+            None => false,
+        }
+    }
+}
+
+/// The length of a horizontal vector, without overflow.
+pub fn length(v: Vector2<f64>) -> f64 {
+    v.x.hypot(v.y)
+}
+
+/// `v` shortened to at most `most` (kept if shorter).
+fn limited(v: Vector2<f64>, most: f64) -> Vector2<f64> {
+    let l = length(v);
+    if l > most {
+        v * (most / l)
+    } else {
+        v
+    }
+}
+
+/// The speed that brings the vehicle to rest in `distance`: linear (`gain` × distance) near
+/// the end, braking at `accel` farther out, continuous in value and slope.
+pub fn approach_speed(distance: f64, gain: f64, accel: f64) -> f64 {
+    let d = distance.abs();
+    let linear_limit = accel / (gain * gain);
+    let speed = if gain <= 0.0 {
+        (2.0 * accel * d).sqrt()
+    } else if d <= linear_limit || accel <= 0.0 {
+        gain * d
+    } else {
+        (2.0 * accel * (d - 0.5 * linear_limit)).sqrt()
+    };
+    speed.copysign(distance)
+}
+
+/// The horizontal velocity command that flies from `leg_start` to `target` at `speed` (a
+/// hold when they coincide), slowing down near the target.
+pub fn velocity_command(
+    position: Vector2<f64>,
+    leg_start: Vector2<f64>,
+    target: Vector2<f64>,
+    speed: f64,
+    gain: f64,
+    accel: f64,
+) -> Vector2<f64> {
+    let to_target = target - position;
+    let leg = target - leg_start;
+    let command = if length(leg) > 1e-6 {
+        let along_unit = leg / length(leg);
+        let along = along_unit.dot(&to_target);
+        let cross = to_target - along_unit * along;
+        along_unit * approach_speed(along, gain, accel).clamp(-speed, speed) + cross * gain
+    } else {
+        let distance = length(to_target);
+        if distance > 0.0 {
+            to_target * (approach_speed(distance, gain, accel) / distance)
+        } else {
+            to_target
+        }
+    };
+    limited(command, speed)
+}
+
+/// Tilt commands (φ, θ) for a horizontal acceleration `accel` (north, east) at heading `psi`.
+pub fn tilt_command(accel: Vector2<f64>, psi: f64, gravity: f64) -> (f64, f64) {
+    let (s, c) = psi.sin_cos();
+    let forward = c * accel.x + s * accel.y;
+    let right = -s * accel.x + c * accel.y;
+    let theta = (-forward).atan2(gravity);
+    let phi = (right * theta.cos()).atan2(gravity);
+    (phi, theta)
+}
+
+/// Moves `value` toward `target` by at most `rate` × `dt`; returns the new value and its rate.
+fn ramp(value: f64, target: f64, rate: f64, dt: f64) -> (f64, f64) {
+    if dt <= 0.0 {
+        return (value, 0.0);
+    }
+    let change = (target - value).clamp(-rate * dt, rate * dt);
+    // land exactly, so that "reached" is an equality
+    let next = if (target - value).abs() <= rate * dt {
+        target
+    } else {
+        value + change
+    };
+    (next, (next - value) / dt)
+}
+
+/// Advances the guidance to `time` (by `dt`) with inputs `u` and returns the commands.
+pub fn step(
+    state: &mut State,
+    mission: &Mission,
+    u: &Inputs,
+    g: &Gains,
+    time: f64,
+    dt: f64,
+) -> Commands {
+    // Items that are done give way to the next, several in one step if they take no time.
+    for _ in 0..=mission.items.len() {
+        if !state.done(mission, u, g, time) {
+            break;
+        }
+        state.finish(mission, u, time);
+    }
+    let item = mission.items.get(state.item).copied();
+    let position = Vector2::new(u.pos_n, u.pos_e);
+    let velocity = Vector2::new(u.vel_n, u.vel_e);
+
+    // Heading profile.
+    let turn = wrap_pi(state.target_psi - state.psi_cmd);
+    let (turned, _) = ramp(0.0, turn, g.yaw_rate, dt);
+    state.psi_cmd = if turned == turn {
+        state.target_psi
+    } else {
+        wrap_pi(state.psi_cmd + turned)
+    };
+
+    // Altitude profile: its climb rate moves toward what the item wants at `vertical_accel`.
+    let wanted_rate = match item {
+        Some(Item::Land { rate }) => land(state, u, g, rate.unwrap_or(g.land_rate), dt),
+        _ => {
+            let limit = match item {
+                Some(Item::Takeoff { rate, .. }) => rate.unwrap_or(g.climb_rate),
+                _ => g.climb_rate,
+            };
+            approach_speed(
+                state.target_h - state.h_cmd,
+                g.vertical_gain,
+                g.vertical_accel,
+            )
+            .clamp(-limit, limit)
+        }
+    };
+    if !state.landed {
+        let most = g.vertical_accel * dt;
+        state.climb_rate += (wanted_rate - state.climb_rate).clamp(-most, most);
+        state.h_cmd += state.climb_rate * dt;
+        if let Some(Item::Land { .. }) = item {
+            state.target_h = state.h_cmd;
+        } else if (state.target_h - state.h_cmd).abs() < 0.01 && state.climb_rate.abs() < 0.05 {
+            // arrived: exactly, so that "reached" is an equality
+            state.h_cmd = state.target_h;
+            state.climb_rate = 0.0;
+        }
+    }
+    let climb_rate = state.climb_rate;
+
+    // Position and velocity.
+    let on_the_ground = match item {
+        Some(Item::Takeoff { .. }) => u.h < state.item_start_h + g.liftoff_height,
+        _ => state.landed,
+    };
+    let (phi, theta, velocity_cmd) = match item {
+        // not controlling the position: the velocity command follows the vehicle, so that
+        // control takes over from the velocity it has
+        Some(Item::Attitude { pitch, roll, .. }) => {
+            state.velocity_cmd = velocity;
+            (roll, pitch, Vector2::zeros())
+        }
+        _ if on_the_ground => {
+            state.velocity_cmd = velocity;
+            (0.0, 0.0, Vector2::zeros())
+        }
+        _ => {
+            let speed = match item {
+                Some(Item::Goto { speed, .. }) => speed.unwrap_or(g.speed),
+                _ => g.speed,
+            };
+            let wanted = velocity_command(
+                position,
+                state.leg_start,
+                state.target,
+                speed,
+                g.position_gain,
+                g.max_accel,
+            );
+            let change = limited(wanted - state.velocity_cmd, g.max_accel * dt);
+            state.velocity_cmd += change;
+            let velocity_cmd = state.velocity_cmd;
+            let accel_ff = if dt > 0.0 {
+                change / dt
+            } else {
+                Vector2::zeros()
+            };
+            let error = velocity_cmd - velocity;
+            let accel = accel_ff
+                + velocity_cmd * g.drag_feedforward
+                + error * g.velocity_gain
+                + state.velocity_integral;
+            let max_accel = g.gravity * g.max_tilt.tan();
+            // anti-windup: no integration that would push a limited command further out
+            if length(accel) <= max_accel || error.dot(&accel) < 0.0 {
+                let integral = state.velocity_integral + error * (g.velocity_integral_gain * dt);
+                state.velocity_integral = limited(integral, g.velocity_integral_limit);
+            }
+            let (phi, theta) = tilt_command(limited(accel, max_accel), u.psi, g.gravity);
+            (phi, theta, velocity_cmd)
+        }
+    };
+    Commands {
+        phi,
+        theta,
+        psi: state.psi_cmd,
+        h: state.h_cmd,
+        climb_rate,
+        velocity: velocity_cmd,
+    }
+}
+
+/// The climb rate a landing wants, and its touchdown detection.
+fn land(state: &mut State, u: &Inputs, g: &Gains, rate: f64, dt: f64) -> f64 {
+    if state.landed {
+        state.touchdown_timer += dt;
+        return 0.0;
+    }
+    // from the climb rate down to the land rate as the flare height comes near; the command
+    // descends without end: the ground stops the vehicle, not the profile
+    let flare = state.home_h + g.flare_height;
+    let descent = (rate + (state.h_cmd - flare).max(0.0)).min(g.climb_rate.max(rate));
+    state.descending |= u.vel_d >= 0.5 * rate;
+    let held_up = state.descending
+        && u.h - state.h_cmd > g.touchdown_margin
+        && u.vel_d.abs() < g.touchdown_speed;
+    state.touchdown_timer = if held_up {
+        state.touchdown_timer + dt
+    } else {
+        0.0
+    };
+    if state.touchdown_timer >= g.touchdown_time {
+        state.landed = true;
+        state.touchdown_timer = 0.0;
+        state.h_cmd = u.h - g.landed_depth;
+        state.target_h = state.h_cmd;
+        state.climb_rate = 0.0;
+        state.velocity_integral = Vector2::zeros();
+        return 0.0;
+    }
+    -descent
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    const DEG: f64 = PI / 180.0;
+
+    pub fn gains() -> Gains {
+        Gains {
+            speed: 2.0,
+            climb_rate: 1.0,
+            vertical_accel: 1.0,
+            vertical_gain: 2.0,
+            land_rate: 0.3,
+            flare_height: 1.0,
+            yaw_rate: 30.0 * DEG,
+            position_gain: 0.8,
+            max_accel: 1.5,
+            velocity_gain: 2.0,
+            velocity_integral_gain: 0.5,
+            velocity_integral_limit: 3.0,
+            drag_feedforward: 0.5,
+            max_tilt: 30.0 * DEG,
+            arrival_radius: 0.3,
+            arrival_height: 0.3,
+            arrival_speed: 0.3,
+            yaw_tolerance: 2.0 * DEG,
+            liftoff_height: 0.2,
+            touchdown_margin: 0.02,
+            touchdown_speed: 0.1,
+            touchdown_time: 0.05,
+            landed_depth: 5.0,
+            gravity: 9.80665,
+        }
+    }
+
+    #[test]
+    fn to_go_north_the_nose_goes_down_and_to_go_east_the_right_side() {
+        let g = 9.80665;
+        let (phi, theta) = tilt_command(Vector2::new(1.0, 0.0), 0.0, g);
+        assert!(
+            theta < 0.0 && phi.abs() < 1e-15,
+            "north at heading north: nose down"
+        );
+        let (phi, theta) = tilt_command(Vector2::new(0.0, 1.0), 0.0, g);
+        assert!(
+            phi > 0.0 && theta.abs() < 1e-15,
+            "east at heading north: roll right"
+        );
+        // heading east, going north is to the left: roll left
+        let (phi, theta) = tilt_command(Vector2::new(1.0, 0.0), PI / 2.0, g);
+        assert!(phi < 0.0 && theta.abs() < 1e-12);
+        // heading south, going north is backwards: nose up
+        let (_, theta) = tilt_command(Vector2::new(1.0, 0.0), PI, g);
+        assert!(theta > 0.0);
+        let (_, theta) = tilt_command(Vector2::new(g, 0.0), 0.0, g);
+        assert!((theta + PI / 4.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_waypoint_to_the_north_commands_northward_flight_and_a_nose_down_pitch() {
+        let mission = Mission::parse("goto 20 0 0 speed 3").unwrap();
+        let u = Inputs::default();
+        let mut s = State::start(&mission, &u, 0.0);
+        let c = step(&mut s, &mission, &u, &gains(), 0.01, 0.01);
+        // the velocity command starts toward the north at the acceleration limit
+        assert!(
+            (c.velocity - Vector2::new(0.015, 0.0)).norm() < 1e-12,
+            "{:?}",
+            c.velocity
+        );
+        assert!(c.theta < 0.0 && c.phi.abs() < 1e-12, "{c:?}");
+        assert!(c.theta >= -30.0 * DEG - 1e-12);
+    }
+
+    #[test]
+    fn the_velocity_command_follows_the_leg_and_slows_down_near_its_end() {
+        let (a, b) = (Vector2::new(0.0, 0.0), Vector2::new(20.0, 0.0));
+        let v = velocity_command(Vector2::new(5.0, 0.0), a, b, 3.0, 0.8, 1.5);
+        assert_eq!(v, Vector2::new(3.0, 0.0));
+        // off the line to the east: back toward it, the total within the speed
+        let v = velocity_command(Vector2::new(5.0, 1.0), a, b, 3.0, 0.8, 1.5);
+        assert!(v.y < 0.0 && v.x > 0.0 && (v.norm() - 3.0).abs() < 1e-12);
+        // 1 m short: within a/k² = 2.34 m of the end, linear: 0.8 m/s
+        let v = velocity_command(Vector2::new(19.0, 0.0), a, b, 3.0, 0.8, 1.5);
+        assert!((v - Vector2::new(0.8, 0.0)).norm() < 1e-12);
+        // 3 m short: braking at 1.5 m/s²
+        let v = velocity_command(Vector2::new(17.0, 0.0), a, b, 3.0, 0.8, 1.5);
+        assert!((v.x - (2.0 * 1.5 * (3.0 - 0.5 * 1.5 / 0.64f64)).sqrt()).abs() < 1e-12);
+        // overshot: back
+        let v = velocity_command(Vector2::new(20.5, 0.0), a, b, 3.0, 0.8, 1.5);
+        assert!(v.x < 0.0);
+        // a hold
+        let v = velocity_command(Vector2::new(1.0, -1.0), b, b, 3.0, 0.8, 1.5);
+        assert!(v.x > 0.0 && v.y > 0.0 && v.norm() <= 3.0);
+        // the profile is continuous with its slope at the junction
+        let (k, acc) = (0.8, 1.5);
+        let d0 = acc / (k * k);
+        assert!(
+            (approach_speed(d0 + 1e-9, k, acc) - approach_speed(d0 - 1e-9, k, acc)).abs() < 1e-8
+        );
+        assert_eq!(approach_speed(-1.0, k, acc), -0.8);
+    }
+
+    #[test]
+    fn a_speed_the_tilt_cannot_give_does_not_wind_up_the_integrator() {
+        let mission = Mission::parse("goto 1000 0 0 speed 10").unwrap();
+        let u = Inputs::default(); // not moving at all
+        let g = gains();
+        let mut s = State::start(&mission, &u, 0.0);
+        let mut saturated_at = None;
+        for k in 0..10_000 {
+            let c = step(&mut s, &mission, &u, &g, k as f64 * 0.01, 0.01);
+            assert!(c.theta >= -g.max_tilt - 1e-12);
+            if saturated_at.is_none() && c.theta <= -g.max_tilt + 1e-9 {
+                saturated_at = Some(s.velocity_integral);
+            }
+        }
+        // it integrated while the velocity command ramped up, and not once the tilt limited
+        let saturated_at = saturated_at.expect("never at the tilt limit");
+        assert_eq!(s.velocity_integral, saturated_at);
+        assert!(s.velocity_integral.norm() < g.velocity_integral_limit);
+    }
+
+    #[test]
+    fn items_follow_each_other_on_time_and_on_arrival() {
+        let mission = Mission::parse(
+            "takeoff 2\nhover 1\ngoto 3 0 2\nyaw 90\nattitude 1 pitch 4 roll 0\nhover 1",
+        )
+        .unwrap();
+        let g = gains();
+        let mut u = Inputs {
+            h: 0.25,
+            ..Inputs::default()
+        };
+        let mut s = State::start(&mission, &u, 0.0);
+        let mut t = 0.0;
+        // steps until `item` begins (at most `seconds`), returning the time it took
+        fn until(
+            s: &mut State,
+            mission: &Mission,
+            u: &Inputs,
+            g: &Gains,
+            t: &mut f64,
+            item: usize,
+            seconds: f64,
+        ) -> f64 {
+            let start = *t;
+            while s.item != item {
+                *t += 0.01;
+                let c = step(s, mission, u, g, *t, 0.01);
+                assert!(
+                    c.climb_rate.abs() <= 1.0 + 1e-12 && (c.theta == 0.0 || s.item >= 2),
+                    "{c:?}"
+                );
+                assert!(*t - start < seconds, "item {item} never began: {s:?}");
+            }
+            *t - start
+        }
+        // on the ground: the altitude command accelerates to the climb rate at 1 m/s² and
+        // brakes at the same rate, without tilt; the vehicle must get there too
+        let mut c = Commands::default();
+        for _ in 0..100 {
+            t += 0.01;
+            c = step(&mut s, &mission, &u, &g, t, 0.01);
+        }
+        assert!(
+            (c.climb_rate - 1.0).abs() < 1e-9 && (c.h - 0.755).abs() < 1e-9 && c.theta == 0.0,
+            "{c:?}"
+        );
+        until(&mut s, &mission, &u, &g, &mut t, 0, 10.0);
+        u.h = 2.0;
+        until(&mut s, &mission, &u, &g, &mut t, 1, 10.0);
+        assert_eq!(s.h_cmd, 2.0);
+        let hovered = until(&mut s, &mission, &u, &g, &mut t, 2, 2.0);
+        assert!((hovered - 1.0).abs() < 0.015, "{hovered}");
+        assert_eq!(s.target, Vector2::new(3.0, 0.0));
+        u.pos_n = 3.0;
+        until(&mut s, &mission, &u, &g, &mut t, 3, 0.05);
+        // the heading command turns at the yaw rate: 90° in 3 s
+        u.psi = 90.0 * DEG;
+        let turned = until(&mut s, &mission, &u, &g, &mut t, 4, 4.0);
+        assert!((turned - 3.0).abs() < 0.02, "{turned}");
+        t += 0.01;
+        let c = step(&mut s, &mission, &u, &g, t, 0.01);
+        assert!(
+            (c.theta - 4.0 * DEG).abs() < 1e-12 && c.psi == 90.0 * DEG,
+            "{c:?}"
+        );
+        u.pos_e = 2.0; // drifted during the attitude item
+        until(&mut s, &mission, &u, &g, &mut t, 5, 1.1);
+        assert_eq!(
+            s.target,
+            Vector2::new(3.0, 2.0),
+            "holds where the attitude item left it"
+        );
+        until(&mut s, &mission, &u, &g, &mut t, 6, 1.1);
+        assert_eq!(s.item, 6, "complete");
+    }
+
+    #[test]
+    fn a_landing_descends_to_the_ground_detects_the_touchdown_and_takes_the_altitude_command_below_it(
+    ) {
+        let mission = Mission::parse("land").unwrap();
+        let g = gains();
+        let ground = 0.25;
+        let mut u = Inputs {
+            h: ground,
+            ..Inputs::default()
+        };
+        let mut s = State::start(&mission, &u, 0.0);
+        u.h = 5.0;
+        s.h_cmd = 5.0;
+        let mut t = 0.0;
+        // at first the vehicle has not started down: that is no touchdown
+        for _ in 0..50 {
+            t += 0.01;
+            step(&mut s, &mission, &u, &g, t, 0.01);
+            assert!(!s.landed);
+        }
+        s.h_cmd = 5.0;
+        s.climb_rate = 0.0;
+        let (mut c, mut contact, mut landed_at) = (
+            Commands {
+                h: 5.0,
+                ..Commands::default()
+            },
+            None,
+            None,
+        );
+        for _ in 0..2000 {
+            t += 0.01;
+            // the vehicle follows the profile down to the ground
+            u.h = c.h.max(ground);
+            u.vel_d = if u.h > ground { -c.climb_rate } else { 0.0 };
+            if u.h == ground && contact.is_none() {
+                contact = Some((t, -c.climb_rate));
+            }
+            c = step(&mut s, &mission, &u, &g, t, 0.01);
+            assert!(
+                c.climb_rate >= -1.0 - 1e-12 && c.climb_rate <= 1e-12,
+                "{c:?}"
+            );
+            if s.landed && landed_at.is_none() {
+                landed_at = Some(t);
+            }
+        }
+        let (contact, speed) = contact.expect("never reached the ground");
+        let landed_at = landed_at.expect("no touchdown detected");
+        assert!((speed - 0.3).abs() < 1e-6, "touched down at {speed} m/s");
+        // the margin 0.02 m at 0.3 m/s and 0.05 s
+        assert!(
+            landed_at > contact && landed_at - contact < 0.15,
+            "{contact} {landed_at}"
+        );
+        assert!(
+            (c.h - (ground - 5.0)).abs() < 1e-9
+                && c.theta == 0.0
+                && c.phi == 0.0
+                && c.climb_rate == 0.0
+        );
+        assert_eq!(s.item, 0, "the last land stays landed");
+    }
+}
