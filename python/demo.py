@@ -7,7 +7,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import demo_f16_open_loop  # noqa: E402
-from flightfmu import paper_path  # noqa: E402
+from flightfmu import paper_path, vtol  # noqa: E402
 
 
 def fixed_wing(dist, out):
@@ -24,6 +24,18 @@ def fixed_wing(dist, out):
     return written
 
 
+def ducted_fan(dist, out):
+    print("\n== The paper's ducted-fan attitude scenario (Figs. 9-10): dist/DuctedFanPaperAttitude.ssp")
+    rows = vtol.fly(vtol.ATTITUDE_SSP, dist, progress=True)
+    print(vtol.attitude_report(vtol.attitude_figures(rows)))
+    written = vtol.plot_attitude(rows, out)
+    print("\n== A ducted-fan mission (take off, 4 waypoints at 3 m/s, 5 s hovers, land; 3 m/s wind, sensor noise):"
+          " dist/DuctedFanMission.ssp")
+    rows = vtol.fly(vtol.MISSION_SSP, dist, progress=True)
+    print(vtol.mission_report(vtol.mission_figures(rows)))
+    return written + vtol.plot_mission(rows, out)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--dist", default="dist")
@@ -32,7 +44,7 @@ def main():
     os.makedirs(args.out, exist_ok=True)
     print("== F16.fmu open loop with fmpy: trimmed level flight, trimmed turn, elevator doublet")
     demo_f16_open_loop.main(["--dist", args.dist, "--out", args.out])
-    written = fixed_wing(args.dist, args.out)
+    written = fixed_wing(args.dist, args.out) + ducted_fan(args.dist, args.out)
     print("wrote:\n  " + "\n  ".join(os.path.abspath(p) for p in written))
 
 

@@ -247,22 +247,7 @@ fn the_papers_attitude_scenario_steps_pitch_and_roll_quickly_holding_altitude_an
     );
 }
 
-const SQUARE: &str = "\
-# take off, fly a 20 m square at 3 m/s hovering 5 s at each corner, come back and land
-takeoff 10
-speed 3
-goto 10 -10 10
-hover 5
-goto 30 -10 10
-hover 5
-goto 30 10 10
-hover 5
-goto 10 10 10
-hover 5
-goto 0 0 10
-hover 2
-land
-";
+const SQUARE: &str = include_str!("../paths/square.mission");
 
 #[test]
 fn the_square_mission_in_a_wind_hovers_on_its_waypoints_and_lands_softly() {

@@ -12,3 +12,11 @@ def dist(name: str) -> str:
     if not os.path.exists(path):
         pytest.fail(f"{path} is missing: run `cargo xtask dist` (or `cargo xtask test`) first")
     return path
+
+
+@pytest.fixture(autouse=True, scope="session")
+def quiet_libcosim():
+    """libcosim logs every FMU load and unload at debug level; keep its warnings and errors."""
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+
+    log_output_level(CosimLogLevel.WARNING)

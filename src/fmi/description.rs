@@ -560,6 +560,10 @@ fn escape(s: &str) -> String {
         .replace('<', "&lt;")
         .replace('>', "&gt;")
         .replace('"', "&quot;")
+        // Attribute values: a parser turns a raw line break or tab into a space.
+        .replace('\n', "&#10;")
+        .replace('\r', "&#13;")
+        .replace('\t', "&#9;")
 }
 
 /// A GUID in the usual `{8-4-4-4-12}` form from two FNV-1a hashes of the text.

@@ -33,8 +33,75 @@ use crate::package::FMUS;
 
 /// Every system `cargo xtask dist` writes.
 pub fn systems() -> Vec<System> {
-    vec![f16_open_loop(), f16_paper_path()]
+    vec![f16_open_loop(), f16_paper_path(), ducted_fan_paper_attitude(), ducted_fan_mission()]
 }
+
+/// The ducted fan's closed loop: plant → sensors → VTOL guidance → attitude controller →
+/// plant (the paper's Fig. 8).
+fn ducted_fan_loop(name: &str, description: &str) -> System {
+    System::new(name, description)
+        .component("Wind", "Wind")
+        .component("DuctedFan", "DuctedFan")
+        .component("Sensors", "Sensors")
+        .component("Guidance", "VtolGuidance")
+        .component("Attitude", "VtolAttitude")
+        .connect_same_names("Wind", "DuctedFan", &["wind_n", "wind_e", "wind_d"])
+        .sensors("DuctedFan", "Sensors")
+        .connect_same_names("Sensors", "Guidance", &["pos_n", "pos_e", "h", "vel_n", "vel_e", "vel_d", "psi"])
+        .connect_same_names("Sensors", "Attitude", &["phi", "theta", "psi", "p", "q", "r", "h", "vel_d", "vt", "alpha", "beta"])
+        .connect_same_names("Guidance", "Attitude", &["phi_cmd", "theta_cmd", "psi_cmd", "h_cmd", "climb_rate_cmd", "landed"])
+        .connect_same_names("DuctedFan", "Attitude", &["trim_rotor_speed", "rotor_speed"])
+        .connect_same_names("Attitude", "DuctedFan", &["vane1_cmd", "vane2_cmd", "vane3_cmd", "vane4_cmd", "rotor_speed_cmd"])
+}
+
+/// The paper's VTOL attitude scenario (its Figs. 9-10): hovering at 0 m, pitch 5° from 0 to
+/// 5 s, roll 5° from 5 to 9 s, heading north; the ground well below (it is not in the test).
+fn ducted_fan_paper_attitude() -> System {
+    ducted_fan_loop(
+        "DuctedFanPaperAttitude",
+        "The paper's ducted-fan attitude scenario: hover at 0 m, pitch command 5 deg from 0 to 5 s, roll command 5 deg from 5 to 9 s, altitude 0 m, heading north, 15 s",
+    )
+    .experiment(0.0, 15.0, 0.01)
+    .set("DuctedFan.trim_mode", 1)
+    .set("DuctedFan.h_0", 0.0)
+    .set("DuctedFan.ground_height", -10.0)
+    .set("Guidance.mission", flightfmu::models::vtol::mission::PAPER_SCENARIO)
+}
+
+/// A waypoint mission: take off from the ground to 10 m, a 20 m square at 3 m/s hovering 5 s
+/// at each corner, back home and land, in a 3 m/s wind from the north, with sensor noise.
+fn ducted_fan_mission() -> System {
+    ducted_fan_loop(
+        "DuctedFanMission",
+        "A ducted-fan mission: take off to 10 m, four waypoints at 3 m/s with 5 s hovers, return and land; 3 m/s wind from the north; sensor noise",
+    )
+    .experiment(0.0, 100.0, 0.01)
+    .set("Guidance.mission", VTOL_MISSION)
+    .set("Wind.mean_speed", 3.0)
+    .set("Wind.mean_from", 0.0)
+    .set("Sensors.seed", 8)
+    .sensor_dynamics("Sensors", VTOL_SENSORS)
+}
+
+/// The mission of `DuctedFanMission`.
+const VTOL_MISSION: &str = include_str!("../../paths/square.mission");
+
+/// Sensor dynamics of the ducted fan's loop (channel, lag s, noise standard deviation): ours,
+/// of the order of a small UAV's IMU (10 ms) with a filtered RTK-GPS/INS solution (50 ms).
+const VTOL_SENSORS: &[(&str, f64, f64)] = &[
+    ("phi", 0.01, 0.002),
+    ("theta", 0.01, 0.002),
+    ("psi", 0.01, 0.002),
+    ("p", 0.01, 0.005),
+    ("q", 0.01, 0.005),
+    ("r", 0.01, 0.005),
+    ("pos_n", 0.05, 0.02),
+    ("pos_e", 0.05, 0.02),
+    ("h", 0.05, 0.02),
+    ("vel_n", 0.05, 0.02),
+    ("vel_e", 0.05, 0.02),
+    ("vel_d", 0.05, 0.02),
+];
 
 /// Sensor dynamics of the F-16's loop: (channel, first-order lag s, white-noise standard
 /// deviation). The paper names sensor dynamics but gives no numbers; these are ours: a 20 ms
@@ -269,9 +336,14 @@ impl System {
 
     /// Every channel of a Sensors instance from the plant's output of the same name:
     /// `plant.x` → `sensors.x_true`.
+    /// Channels the plant has no output for (the ducted fan has no `nz`) stay unconnected.
     pub fn sensors(self, plant: &str, sensors: &str) -> Self {
+        let info = self.components.iter().find(|c| c.name == plant).and_then(|c| model_info(&c.fmu));
         Channel::ALL.iter().fold(self, |s, c| {
             let x = c.name();
+            if info.is_some_and(|info| info.variable(x).is_none()) {
+                return s;
+            }
             s.connect(&format!("{plant}.{x}"), &format!("{sensors}.{x}_true"))
         })
     }
@@ -512,6 +584,10 @@ fn escape(s: &str) -> String {
         .replace('<', "&lt;")
         .replace('>', "&gt;")
         .replace('"', "&quot;")
+        // Attribute values: a parser turns a raw line break or tab into a space.
+        .replace('\n', "&#10;")
+        .replace('\r', "&#13;")
+        .replace('\t', "&#9;")
 }
 
 /// The `ssc:Real` / `ssc:Integer` ... element of a connector.

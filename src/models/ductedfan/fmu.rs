@@ -366,7 +366,10 @@ impl DuctedFan {
                 -values.real(V::H0),
             ),
             psi: values.real(V::Psi0),
-            vanes: u.vanes.map(|d| config.plant.servo.saturate(d)),
+            // The hover trim has its vanes neutral, whatever the commands are at
+            // initialization (they move the vanes from there): the initial state does not
+            // depend on how a master initializes a closed loop.
+            vanes: Vector4::zeros(),
             rotor_speed_on_ground: values.real(V::RotorSpeed0),
             wind_ned: u.wind_ned,
         };
@@ -392,7 +395,7 @@ impl DuctedFan {
             ));
         } else if t.residual > TRIM_TOLERANCE {
             log.message(Severity::Warning, &format!(
-                "the level hover trim is not an equilibrium here (largest acceleration {:.3e}): a horizontal wind or asymmetric vane commands need a tilt the trim does not solve for",
+                "the level hover trim is not an equilibrium here (largest acceleration {:.3e}): a horizontal wind needs a tilt the trim does not solve for",
                 t.residual
             ));
         }

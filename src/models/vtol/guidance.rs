@@ -55,6 +55,10 @@ pub struct Gains {
     pub position_gain: f64,
     /// Largest rate of change of the velocity command and braking of the approach, m/s².
     pub max_accel: f64,
+    /// Time constant with which the velocity command follows the position loop's wish, s
+    /// (0: at once). Without it the acceleration feed-forward, the command's rate, would be
+    /// the position noise differentiated.
+    pub velocity_smoothing: f64,
     /// Acceleration command per m/s of velocity error, 1/s, and per m of its integral, 1/s².
     pub velocity_gain: f64,
     pub velocity_integral_gain: f64,
@@ -416,7 +420,12 @@ pub fn step(
                 g.position_gain,
                 g.max_accel,
             );
-            let change = limited(wanted - state.velocity_cmd, g.max_accel * dt);
+            let toward = if g.velocity_smoothing > 0.0 {
+                (wanted - state.velocity_cmd) * (dt / g.velocity_smoothing).min(1.0)
+            } else {
+                wanted - state.velocity_cmd
+            };
+            let change = limited(toward, g.max_accel * dt);
             state.velocity_cmd += change;
             let velocity_cmd = state.velocity_cmd;
             let accel_ff = if dt > 0.0 {
@@ -498,6 +507,7 @@ mod tests {
             yaw_rate: 30.0 * DEG,
             position_gain: 0.8,
             max_accel: 1.5,
+            velocity_smoothing: 0.3,
             velocity_gain: 2.0,
             velocity_integral_gain: 0.5,
             velocity_integral_limit: 3.0,
@@ -582,6 +592,23 @@ mod tests {
             (approach_speed(d0 + 1e-9, k, acc) - approach_speed(d0 - 1e-9, k, acc)).abs() < 1e-8
         );
         assert_eq!(approach_speed(-1.0, k, acc), -0.8);
+    }
+
+    #[test]
+    fn position_noise_in_a_hover_is_not_differentiated_into_the_tilt_command() {
+        let mission = Mission::parse("goto 0 0 0 speed 3\nhover 100").unwrap();
+        let mut s = State::start(&mission, &Inputs::default(), 0.0);
+        // 2 cm of alternating position noise at 100 Hz: the worst case for a difference.
+        let tilts: Vec<f64> = (0..2000)
+            .map(|k| {
+                let noise = if k % 2 == 0 { 0.02 } else { -0.02 };
+                let u = Inputs { pos_n: noise, pos_e: -noise, ..Inputs::default() };
+                let c = step(&mut s, &mission, &u, &gains(), k as f64 * 0.01, 0.01);
+                c.theta.abs().max(c.phi.abs())
+            })
+            .collect();
+        let worst = tilts[1000..].iter().cloned().fold(0.0, f64::max).to_degrees();
+        assert!(worst < 0.5, "position noise of 2 cm tilts the command by {worst} deg");
     }
 
     #[test]
