@@ -436,22 +436,28 @@ fn the_default_solver_step_is_accurate_against_a_much_finer_one() {
 }
 
 #[test]
-fn log_categories_filter_the_messages_and_unknown_ones_are_refused() {
+fn log_categories_filter_the_debug_messages_and_errors_always_come_with_their_reason() {
     let fmu = Fmu::load("F16", "logging");
-    let mut f16 = fmu.instantiate("f16");
-    // Off: a refused call says nothing.
+    let mut f16 = fmu.instantiate("f16"); // loggingOn = false
+    let trim_events = |f16: &common::Instance| f16.messages().iter().filter(|m| m.contains("logEvents") && m.contains("trim")).count();
+    // Logging off altogether: a refused call still says why, under its category.
     assert_eq!(f16.set_debug_logging(false, &[]), fmi2OK);
-    let before = f16.messages().len();
-    assert_eq!(f16.set_real("xcg", 9.0), fmi2Error);
-    assert_eq!(f16.messages().len(), before);
-    // Only errors on: the next refusal is logged, under its category.
-    assert_eq!(f16.set_debug_logging(true, &["logStatusError"]), fmi2OK);
     assert_eq!(f16.set_real("xcg", 9.0), fmi2Error);
     assert!(f16.last_message().contains("logStatusError: fmi2SetReal: xcg"), "{}", f16.last_message());
-    // Events on too: initialization reports the trim.
+    // Only the listed categories: no events.
+    assert_eq!(f16.set_debug_logging(true, &["logStatusError"]), fmi2OK);
+    f16.initialize(&[], &[]);
+    assert_eq!(trim_events(&f16), 0, "{:?}", f16.messages());
+    // Events on: initialization reports the trim.
+    assert_eq!(f16.reset(), fmi2OK);
     assert_eq!(f16.set_debug_logging(true, &["logEvents"]), fmi2OK);
     f16.initialize(&[], &[]);
-    assert!(f16.messages().iter().any(|m| m.contains("logEvents") && m.contains("trim")), "{:?}", f16.messages());
+    assert_eq!(trim_events(&f16), 1, "{:?}", f16.messages());
+    // And off again by name.
+    assert_eq!(f16.reset(), fmi2OK);
+    assert_eq!(f16.set_debug_logging(false, &["logEvents"]), fmi2OK);
+    f16.initialize(&[], &[]);
+    assert_eq!(trim_events(&f16), 1);
     assert_eq!(f16.set_debug_logging(true, &["logNonsense"]), fmi2Error);
     assert!(f16.last_message().contains("logNonsense") && f16.last_message().contains("logEvents"));
 }
@@ -469,4 +475,22 @@ fn the_status_functions_answer_as_the_standard_says() {
     assert_eq!(f16.cancel_step(), fmi2Error);
     assert_eq!(f16.last_successful_time(), 0.01);
     f16.step(0.01);
+}
+
+#[test]
+fn a_state_is_freed_by_the_instance_that_made_it() {
+    let fmu = Fmu::load("F16", "ownership");
+    let mut a = fmu.instantiate("a");
+    a.initialize(&[], &[]);
+    let b = fmu.instantiate("b");
+    let state = a.get_state();
+    // Another instance may restore it, not free it.
+    assert_eq!(b.set_state(state), fmi2OK);
+    let mut s = state;
+    assert_eq!(unsafe { b.raw_free_state(&mut s) }, fmi2Error);
+    assert!(b.last_message().contains("another instance"), "{}", b.last_message());
+    a.free_state(state);
+    // States left unfreed are freed with their instance (no leak, no double free).
+    let _left = a.get_state();
+    drop(a);
 }

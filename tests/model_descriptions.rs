@@ -54,6 +54,6 @@ fn the_guid_follows_the_description() {
         let xml = info.model_description_xml();
         assert!(xml.contains(&format!("guid=\"{}\"", info.guid())), "{}", info.identifier);
     }
-    let guids: std::collections::HashSet<String> = all().iter().map(|i| i.guid()).collect();
+    let guids: std::collections::HashSet<&str> = all().iter().map(|i| i.guid()).collect();
     assert_eq!(guids.len(), all().len(), "two models share a GUID");
 }

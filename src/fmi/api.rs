@@ -24,21 +24,26 @@ use super::values::Value;
 struct Handle<M: Model> {
     tag: u64,
     instance: Instance<M>,
+    /// The FMU states this instance made (fmi2GetFMUstate, fmi2DeSerializeFMUstate) and has
+    /// not freed: fmi2FreeInstance frees them.
+    states: Vec<*mut StateHandle<M>>,
 }
 
 /// What an fmi2FMUstate points to.
 struct StateHandle<M: Model> {
     tag: u64,
+    /// The instance that made it and frees it.
+    owner: *const Handle<M>,
     snapshot: Snapshot<M>,
 }
 
-/// Tags that tell our pointers from foreign or mixed-up ones (another model's instance, an
-/// instance passed as a state).
+/// Tags that tell our pointers from foreign or mixed-up ones (another model's instance or
+/// another build's, an instance passed as a state): hashes of the model's GUID.
 fn instance_tag<M: Model>() -> u64 {
-    fnv1a64(M::info().identifier.as_bytes(), 0x1157_a9ce_0000_0001)
+    fnv1a64(M::info().guid().as_bytes(), 0x1157_a9ce_0000_0001)
 }
 fn state_tag<M: Model>() -> u64 {
-    fnv1a64(M::info().identifier.as_bytes(), 0x57a7_e000_0000_0002)
+    fnv1a64(M::info().guid().as_bytes(), 0x57a7_e000_0000_0002)
 }
 
 unsafe fn handle<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Handle<M>> {
@@ -62,11 +67,20 @@ unsafe fn with_instance<M: Model>(
     function: &'static str,
     body: impl FnOnce(&mut Instance<M>) -> Result<fmi2Status, Refused>,
 ) -> fmi2Status {
+    with_handle::<M>(c, function, |h| body(&mut h.instance))
+}
+
+/// [`with_instance`] for the functions that also need the instance's FMU states.
+unsafe fn with_handle<M: Model>(
+    c: fmi2Component,
+    function: &'static str,
+    body: impl FnOnce(&mut Handle<M>) -> Result<fmi2Status, Refused>,
+) -> fmi2Status {
     // Without a valid instance there is no logger to explain this: only the status is left.
     let Some(handle) = handle::<M>(c) else {
         return fmi2Error;
     };
-    let result = catch_unwind(AssertUnwindSafe(|| body(&mut handle.instance)));
+    let result = catch_unwind(AssertUnwindSafe(|| body(&mut *handle)));
     match result {
         Ok(Ok(status)) | Ok(Err(status)) => status,
         Err(panic) => {
@@ -165,6 +179,7 @@ pub unsafe fn instantiate<M: Model>(
         let handle = Box::new(Handle {
             tag: instance_tag::<M>(),
             instance: Instance::<M>::new(log),
+            states: Vec::new(),
         });
         Box::into_raw(handle) as fmi2Component
     }));
@@ -176,6 +191,9 @@ pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
         let _ = catch_unwind(AssertUnwindSafe(|| {
             let mut handle = Box::from_raw(c as *mut Handle<M>);
             handle.tag = 0;
+            for state in handle.states.drain(..) {
+                drop_state(state);
+            }
             drop(handle);
         }));
     }
@@ -388,27 +406,33 @@ unsafe fn state_handle<'a, M: Model>(state: fmi2FMUstate) -> Option<&'a mut Stat
     (handle.tag == state_tag::<M>()).then_some(handle)
 }
 
-/// Stores `snapshot` in `*state`: over the one there, or in a new one.
-unsafe fn put_state<M: Model>(state: *mut fmi2FMUstate, snapshot: Snapshot<M>) {
+/// Stores `snapshot` in `*state`: over the one there, or in a new one that `owner` keeps.
+unsafe fn put_state<M: Model>(owner: &mut Handle<M>, state: *mut fmi2FMUstate, snapshot: Snapshot<M>) {
     match state_handle::<M>(*state) {
         Some(existing) => existing.snapshot = snapshot,
         None => {
-            *state = Box::into_raw(Box::new(StateHandle {
-                tag: state_tag::<M>(),
-                snapshot,
-            })) as fmi2FMUstate
+            let new = Box::into_raw(Box::new(StateHandle { tag: state_tag::<M>(), owner: owner as *const Handle<M>, snapshot }));
+            owner.states.push(new);
+            *state = new as fmi2FMUstate;
         }
     }
 }
 
+unsafe fn drop_state<M: Model>(state: *mut StateHandle<M>) {
+    let mut state = Box::from_raw(state);
+    state.tag = 0;
+    drop(state);
+}
+
 pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     const F: &str = "fmi2GetFMUstate";
-    with_instance::<M>(c, F, |i| {
-        i.expect(F, allowed::ALIVE)?;
+    with_handle::<M>(c, F, |h| {
+        h.instance.expect(F, allowed::ALIVE)?;
         if state.is_null() {
-            return Err(null(i, F, "FMUstate"));
+            return Err(null(&h.instance, F, "FMUstate"));
         }
-        put_state(state, i.snapshot());
+        let snapshot = h.instance.snapshot();
+        put_state(h, state, snapshot);
         Ok(fmi2OK)
     })
 }
@@ -427,17 +451,20 @@ pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> 
 
 pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     const F: &str = "fmi2FreeFMUstate";
-    with_instance::<M>(c, F, |i| {
-        i.expect(F, allowed::ALIVE)?;
+    with_handle::<M>(c, F, |h| {
+        h.instance.expect(F, allowed::ALIVE)?;
         if state.is_null() || (*state).is_null() {
             return Ok(fmi2OK); // nothing to free
         }
-        if state_handle::<M>(*state).is_none() {
-            return Err(i.refuse(F, "FMUstate is not a state of this FMU"));
+        let Some(saved) = state_handle::<M>(*state) else {
+            return Err(h.instance.refuse(F, "FMUstate is not a state of this FMU"));
+        };
+        if saved.owner != h as *const Handle<M> {
+            return Err(h.instance.refuse(F, "the FMU state was made by another instance: free it with that one"));
         }
-        let mut handle = Box::from_raw(*state as *mut StateHandle<M>);
-        handle.tag = 0;
-        drop(handle);
+        let pointer = *state as *mut StateHandle<M>;
+        h.states.retain(|&p| p != pointer);
+        drop_state(pointer);
         *state = std::ptr::null_mut();
         Ok(fmi2OK)
     })
@@ -499,20 +526,20 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
     const F: &str = "fmi2DeSerializeFMUstate";
-    with_instance::<M>(c, F, |i| {
-        i.expect(F, allowed::ALIVE)?;
+    with_handle::<M>(c, F, |h| {
+        h.instance.expect(F, allowed::ALIVE)?;
         let Some(blob) = slice(bytes as *const u8, size) else {
-            return Err(null(i, F, "serializedState"));
+            return Err(null(&h.instance, F, "serializedState"));
         };
         if state.is_null() {
-            return Err(null(i, F, "FMUstate"));
+            return Err(null(&h.instance, F, "FMUstate"));
         }
-        match i.deserialize(blob) {
+        match h.instance.deserialize(blob) {
             Ok(snapshot) => {
-                put_state(state, snapshot);
+                put_state(h, state, snapshot);
                 Ok(fmi2OK)
             }
-            Err(message) => Err(i.refuse(F, &format!("refused: {message}"))),
+            Err(message) => Err(h.instance.refuse(F, &format!("refused: {message}"))),
         }
     })
 }

@@ -10,7 +10,7 @@
 use super::description::fnv1a64;
 
 const MAGIC: &[u8; 16] = b"FLIGHTFMU-STATE\0";
-const FORMAT_VERSION: u32 = 1;
+const FORMAT_VERSION: u32 = 2;
 const CHECKSUM_SEED: u64 = 0xcbf2_9ce4_8422_2325;
 
 #[derive(Default)]

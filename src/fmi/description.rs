@@ -169,11 +169,10 @@ impl Variable {
     }
 
     fn initial(&self) -> Option<&'static str> {
-        match self.causality {
-            Causality::Parameter | Causality::Input => None, // the default, exact
-            Causality::Output | Causality::CalculatedParameter | Causality::Local => {
-                Some("calculated")
-            }
+        match (self.causality, self.variability) {
+            // The defaults: exact (parameters, constants) or none (inputs).
+            (Causality::Parameter | Causality::Input, _) | (_, Variability::Constant) => None,
+            (Causality::Output | Causality::CalculatedParameter | Causality::Local, _) => Some("calculated"),
         }
     }
 
@@ -365,6 +364,8 @@ pub struct ModelInfo {
     pub start_time: f64,
     pub stop_time: f64,
     pub step_size: f64,
+    /// The GUID, computed once from the description (it is needed on every state handle).
+    pub guid_cache: std::sync::OnceLock<String>,
 }
 
 impl ModelInfo {
@@ -376,12 +377,12 @@ impl ModelInfo {
     }
 
     /// The GUID: a hash of the description itself, so a changed interface gets a new one.
-    pub fn guid(&self) -> String {
-        guid_of(&self.xml_with_guid(""))
+    pub fn guid(&self) -> &str {
+        self.guid_cache.get_or_init(|| guid_of(&self.xml_with_guid("")))
     }
 
     pub fn model_description_xml(&self) -> String {
-        self.xml_with_guid(&self.guid())
+        self.xml_with_guid(self.guid())
     }
 
     fn xml_with_guid(&self, guid: &str) -> String {
@@ -488,13 +489,14 @@ impl ModelInfo {
         }
         writeln!(x, "    </Outputs>")?;
         writeln!(x, "    <InitialUnknowns>")?;
-        // Outputs and calculated parameters are computed at initialization from the
-        // parameters and the inputs' start values: each depends on every input.
-        let inputs: Vec<String> = (self.variables.iter().enumerate())
-            .filter(|(_, v)| v.causality == Causality::Input)
+        // Outputs and calculated parameters are computed at initialization from the knowns
+        // of initialization mode (FMI 2.0 section 2.2.8): the inputs and the variables with
+        // initial="exact", here every parameter. Each depends on all of them.
+        let knowns: Vec<String> = (self.variables.iter().enumerate())
+            .filter(|(_, v)| matches!(v.causality, Causality::Input | Causality::Parameter))
             .map(|(i, _)| (i + 1).to_string())
             .collect();
-        let inputs = inputs.join(" ");
+        let inputs = knowns.join(" ");
         let computed = |v: &&Variable| matches!(v.causality, Causality::Output | Causality::CalculatedParameter);
         for (i, _) in self.variables.iter().enumerate().filter(|(_, v)| computed(v)) {
             writeln!(x, r#"      <Unknown index="{}" dependencies="{inputs}"/>"#, i + 1)?;

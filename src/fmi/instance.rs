@@ -2,11 +2,11 @@
 //! Everything here is safe Rust; the C boundary is in `api.rs`.
 
 use super::blob::{self, Reader, Writer};
-use super::description::Start;
+use super::description::{Causality, Start};
 use super::ffi::*;
 use super::log::{Log, Severity};
 use super::model::Model;
-use super::values::{check_set, SetPhase, Value, Values};
+use super::values::{check_set, check_value, SetPhase, Value, Values};
 
 /// The states of the FMI 2.0 Co-Simulation state machine. `StepInProgress` never occurs:
 /// fmi2DoStep returns only when the step is done.
@@ -59,6 +59,7 @@ pub mod allowed {
 #[derive(Clone)]
 pub struct Snapshot<M> {
     mode: Mode,
+    start_time: f64,
     time: f64,
     values: Values,
     dirty: bool,
@@ -338,6 +339,7 @@ impl<M: Model> Instance<M> {
     pub fn snapshot(&self) -> Snapshot<M> {
         Snapshot {
             mode: self.mode,
+            start_time: self.start_time,
             time: self.time,
             values: self.values.clone(),
             dirty: self.dirty,
@@ -347,6 +349,7 @@ impl<M: Model> Instance<M> {
 
     pub fn restore(&mut self, snapshot: &Snapshot<M>) {
         self.mode = snapshot.mode;
+        self.start_time = snapshot.start_time;
         self.time = snapshot.time;
         self.values = snapshot.values.clone();
         self.dirty = snapshot.dirty;
@@ -356,6 +359,7 @@ impl<M: Model> Instance<M> {
     pub fn serialize(&self, snapshot: &Snapshot<M>) -> Vec<u8> {
         let mut w = Writer::default();
         w.u8(mode_code(snapshot.mode));
+        w.f64(snapshot.start_time);
         w.f64(snapshot.time);
         w.bool(snapshot.dirty);
         w.u32(snapshot.values.len() as u32);
@@ -391,7 +395,11 @@ impl<M: Model> Instance<M> {
         let payload = blob::open(info.identifier, &info.guid(), blob)?;
         let mut r = Reader::new(payload);
         let mode = mode_from_code(r.u8()?)?;
+        let start_time = r.f64()?;
         let time = r.f64()?;
+        if !start_time.is_finite() || !time.is_finite() {
+            return Err("the state's time is not a finite number".into());
+        }
         let dirty = r.bool()?;
         let count = r.u32()? as usize;
         if count != info.variables.len() {
@@ -418,6 +426,10 @@ impl<M: Model> Instance<M> {
                     ))
                 }
             };
+            // What an importer could set is checked as a set is: a state is not trusted more.
+            if matches!(v.causality, Causality::Parameter | Causality::Input) {
+                check_value(v, &value).map_err(|e| format!("in the state, {e}"))?;
+            }
             items.push(value);
         }
         let mut values = Values::start(info.variables);
@@ -430,6 +442,7 @@ impl<M: Model> Instance<M> {
         }
         Ok(Snapshot {
             mode,
+            start_time,
             time,
             values,
             dirty,

@@ -43,23 +43,23 @@ pub struct Log {
 unsafe impl Send for Log {}
 
 impl Log {
-    /// With `logging_on` every category is on; without, only the messages that explain a
-    /// status other than fmi2OK (warnings, discards, errors), so that an error never comes
-    /// without its reason.
+    /// Messages that explain a status of fmi2Warning, fmi2Error or fmi2Fatal are always
+    /// delivered: an error never comes without its reason. `logging_on` (and later
+    /// fmi2SetDebugLogging) switches the debug categories: events and discards.
     pub fn new(
         callback: fmi2CallbackLogger,
         environment: fmi2ComponentEnvironment,
         instance_name: &str,
         logging_on: bool,
     ) -> Self {
-        let mut enabled = [true; LOG_CATEGORIES.len()];
-        enabled[Severity::Event.category_index()] = logging_on;
-        Log {
+        let mut log = Log {
             callback,
             environment,
             instance_name: to_c_string(instance_name),
-            enabled,
-        }
+            enabled: [true; LOG_CATEGORIES.len()],
+        };
+        log.switch_debug(|_| logging_on);
+        log
     }
 
     /// A log that goes nowhere (for tests and tools that use a model directly).
@@ -71,16 +71,21 @@ impl Log {
         self.instance_name.to_str().unwrap_or("")
     }
 
-    /// fmi2SetDebugLogging: no categories means all of them.
-    pub fn set_categories(&mut self, on: bool, categories: &[&str]) -> Result<(), String> {
-        if categories.is_empty() {
-            self.enabled = [on; LOG_CATEGORIES.len()];
-            return Ok(());
+    fn switch_debug(&mut self, on: impl Fn(usize) -> bool) {
+        for severity in [Severity::Event, Severity::Discard] {
+            let i = severity.category_index();
+            self.enabled[i] = on(i);
         }
-        let mut indices = Vec::with_capacity(categories.len());
+    }
+
+    /// fmi2SetDebugLogging (FMI 2.0 section 2.1.5): no categories means all of them; with
+    /// `on` and categories, only those are output; without `on`, those are switched off.
+    /// Warnings, errors and fatal errors stay on whatever is asked.
+    pub fn set_categories(&mut self, on: bool, categories: &[&str]) -> Result<(), String> {
+        let mut listed = Vec::with_capacity(categories.len());
         for name in categories {
             match LOG_CATEGORIES.iter().position(|(c, _)| c == name) {
-                Some(i) => indices.push(i),
+                Some(i) => listed.push(i),
                 None => {
                     let known: Vec<&str> = LOG_CATEGORIES.iter().map(|(c, _)| *c).collect();
                     return Err(format!(
@@ -90,8 +95,11 @@ impl Log {
                 }
             }
         }
-        for i in indices {
-            self.enabled[i] = on;
+        let before = self.enabled;
+        match (on, listed.is_empty()) {
+            (_, true) => self.switch_debug(|_| on),
+            (true, false) => self.switch_debug(|i| listed.contains(&i)),
+            (false, false) => self.switch_debug(|i| before[i] && !listed.contains(&i)),
         }
         Ok(())
     }

@@ -163,6 +163,11 @@ pub fn check_set(
         }
         _ => {}
     }
+    check_value(v, value)
+}
+
+/// Whether `value` is a valid value of `v`: finite and within its declared range.
+pub fn check_value(v: &Variable, value: &Value) -> Result<(), String> {
     match *value {
         Value::Real(r) if !r.is_finite() => Err(format!(
             "{} = {r} is not a finite number; valid range {}",

@@ -441,6 +441,10 @@ impl<'a> Instance<'a> {
         assert_eq!(unsafe { (self.fmu.free_state)(self.c, &mut s) }, fmi2OK);
         assert!(s.is_null());
     }
+    /// fmi2FreeFMUstate as it is, for tests of what it refuses.
+    pub unsafe fn raw_free_state(&self, s: &mut fmi2FMUstate) -> fmi2Status {
+        (self.fmu.free_state)(self.c, s)
+    }
     pub fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
         let mut size = 0usize;
         assert_eq!(

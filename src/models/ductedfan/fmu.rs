@@ -135,6 +135,7 @@ pub static INFO: ModelInfo = ModelInfo {
     start_time: 0.0,
     stop_time: 15.0,
     step_size: 0.01,
+    guid_cache: std::sync::OnceLock::new(),
 };
 
 /// The integrated state with the attitude as a raw quaternion that RK4 may take slightly off

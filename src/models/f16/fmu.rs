@@ -108,6 +108,7 @@ pub static INFO: ModelInfo = ModelInfo {
     start_time: 0.0,
     stop_time: 60.0,
     step_size: 0.01,
+    guid_cache: std::sync::OnceLock::new(),
 };
 
 /// The integrated state: airframe, surface deflections, and the attitude as a raw

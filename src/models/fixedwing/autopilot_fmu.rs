@@ -51,6 +51,7 @@ pub static INFO: ModelInfo = ModelInfo {
     start_time: 0.0,
     stop_time: 60.0,
     step_size: 0.01,
+    guid_cache: std::sync::OnceLock::new(),
 };
 
 #[derive(Clone, Debug, Default)]
