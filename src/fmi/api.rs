@@ -459,7 +459,7 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
         let Some(saved) = state_handle::<M>(*state) else {
             return Err(h.instance.refuse(F, "FMUstate is not a state of this FMU"));
         };
-        if saved.owner != h as *const Handle<M> {
+        if !std::ptr::eq(saved.owner, h) {
             return Err(h.instance.refuse(F, "the FMU state was made by another instance: free it with that one"));
         }
         let pointer = *state as *mut StateHandle<M>;

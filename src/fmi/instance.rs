@@ -387,12 +387,12 @@ impl<M: Model> Instance<M> {
         snapshot.model.save(&mut model);
         w.bytes(&model.into_bytes());
         let info = M::info();
-        blob::seal(info.identifier, &info.guid(), &w.into_bytes())
+        blob::seal(info.identifier, info.guid(), &w.into_bytes())
     }
 
     pub fn deserialize(&self, blob: &[u8]) -> Result<Snapshot<M>, String> {
         let info = M::info();
-        let payload = blob::open(info.identifier, &info.guid(), blob)?;
+        let payload = blob::open(info.identifier, info.guid(), blob)?;
         let mut r = Reader::new(payload);
         let mode = mode_from_code(r.u8()?)?;
         let start_time = r.f64()?;
