@@ -53,12 +53,12 @@ def test_the_mission_hovers_on_each_waypoint_and_touches_down_softly(mission):
     assert abs(mission["DuctedFan.theta"][-1]) < 0.05 and mission["DuctedFan.rotor_speed"][-1] < 100.0
 
 
-@pytest.mark.parametrize("ssp", [vtol.ATTITUDE_SSP, vtol.MISSION_SSP])
-def test_libcosim_gives_the_runners_numbers_with_the_jacobi_algorithm(ssp):
+@pytest.mark.parametrize("ssp, stop", [(vtol.ATTITUDE_SSP, 15.0), (vtol.MISSION_SSP, 100.0)])
+def test_libcosim_gives_the_runners_numbers_with_the_jacobi_algorithm(ssp, stop):
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimObserver import CosimObserver
 
-    stop, step = 5.0, 0.01
+    step = 0.01  # the whole flight
     ours = vtol.fly(ssp, algorithm="jacobi", stop=stop)
     execution = CosimExecution.from_ssp_file(ssp_path=dist(ssp), step_size=int(round(step * 1e9)))
     observer = CosimObserver.create_last_value()

@@ -44,7 +44,7 @@ def test_libcosim_gives_the_runners_numbers_with_the_jacobi_algorithm():
     from fmpy import read_model_description
 
     ssp = dist(paper_path.SSP)
-    stop, step = 10.0, 0.01
+    stop, step = 60.0, 0.01  # the whole flight
     ours = paper_path.fly(algorithm="jacobi", stop=stop, step=step)
     execution = CosimExecution.from_ssp_file(ssp_path=ssp, step_size=int(round(step * 1e9)))
     observer = CosimObserver.create_last_value()

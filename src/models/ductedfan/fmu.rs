@@ -394,7 +394,7 @@ impl DuctedFan {
                 "hovering needs rotor speed {:.1} rad/s, beyond rotor_speed_max {} rad/s: the vehicle cannot hold its altitude",
                 t.rotor_speed, p.rotor_speed_max
             ));
-        } else if t.residual > TRIM_TOLERANCE {
+        } else if !t.on_ground && t.residual > TRIM_TOLERANCE {
             log.message(Severity::Warning, &format!(
                 "the level hover trim is not an equilibrium here (largest acceleration {:.3e}): a horizontal wind needs a tilt the trim does not solve for",
                 t.residual

@@ -232,7 +232,7 @@ impl State {
             Some(Item::Goto { .. }) => {
                 at_altitude && distance < g.arrival_radius && speed < g.arrival_speed
             }
-            Some(Item::Hover { duration }) => elapsed >= *duration,
+            Some(Item::Hover { duration }) => reached(elapsed, *duration),
             Some(Item::Yaw { .. }) => {
                 self.psi_cmd == self.target_psi
                     && wrap_pi(u.psi - self.target_psi).abs() < g.yaw_tolerance
@@ -241,9 +241,9 @@ impl State {
             Some(Item::Land { .. }) => {
                 self.landed
                     && self.item + 1 < mission.items.len()
-                    && self.touchdown_timer >= g.touchdown_time
+                    && reached(self.touchdown_timer, g.touchdown_time)
             }
-            Some(Item::Attitude { duration, .. }) => elapsed >= *duration,
+            Some(Item::Attitude { duration, .. }) => reached(elapsed, *duration),
             None => false,
         }
     }
@@ -458,6 +458,13 @@ pub fn step(
     }
 }
 
+/// Whether `elapsed` has reached `duration`, whatever rounding the master's time arithmetic
+/// left in it (0.01 s steps from nanoseconds sum to 0.04999999999999999 in five steps): the
+/// same flight must switch at the same step under every master.
+fn reached(elapsed: f64, duration: f64) -> bool {
+    elapsed >= duration - 1e-9 * duration.abs().max(1.0)
+}
+
 /// The climb rate a landing wants, and its touchdown detection.
 fn land(state: &mut State, u: &Inputs, g: &Gains, rate: f64, dt: f64) -> f64 {
     if state.landed {
@@ -477,7 +484,7 @@ fn land(state: &mut State, u: &Inputs, g: &Gains, rate: f64, dt: f64) -> f64 {
     } else {
         0.0
     };
-    if state.touchdown_timer >= g.touchdown_time {
+    if reached(state.touchdown_timer, g.touchdown_time) {
         state.landed = true;
         state.touchdown_timer = 0.0;
         state.h_cmd = u.h - g.landed_depth;
