@@ -27,24 +27,29 @@ The master algorithm
 Order. The components are put in signal-flow order: a topological order of the graph with an
 edge A → B for every connection from a variable of A to an input of B (a component's
 connection to itself makes no edge); among the components that are ready, the one first in
-the SSD goes first. If the graph has a cycle, the cycle is broken at the remaining component
-that comes first in the SSD: it goes next, and its inputs from components after it get their
-values from the previous communication point.
+the SSD goes first. When none is ready, the remaining components hold a cycle, and it is
+broken at the first remaining component in the SSD that lies on a cycle of the remaining
+components (it is reachable from itself along their edges; a component merely fed by a cycle
+is not): it goes next, and its inputs from components after it get their values from the
+previous communication point.
 
 Setup, for every component: ``fmi2Instantiate``, ``fmi2SetupExperiment(start, stop)``, then
-the parameter values: the SSD's bindings (those of the component, then those of the system,
-each in document order, so that a later and a higher-level binding wins), then the ``--set``
-overrides, each typed by the FMU's model description (Real, Integer, Enumeration, Boolean,
-String). Values are set before ``fmi2EnterInitializationMode``, as SSP prescribes (a start
-value with ``initial="approx"`` may only be set then); then every component enters
-initialization mode.
+the values of its parameters: the SSD's bindings (those of the component, then those of the
+system, each in document order, so that a later and a higher-level binding wins), then the
+``--set`` overrides, each typed by the FMU's model description (Real, Integer, Enumeration,
+Boolean, String). These are set before ``fmi2EnterInitializationMode``, as SSP prescribes (a
+start value with ``initial="approx"`` may only be set then). Then every component enters
+initialization mode (``fmi2EnterInitializationMode``) and gets the bound and ``--set`` values
+of its inputs, in the same order: FMI 2.0 (section 4.2.4) lets an input be set in
+initialization mode, not before, since an input has no ``initial`` attribute.
 
 Initialization, for every component in order: its connected inputs are set to the current
-values of their sources, then it leaves initialization mode (``fmi2ExitInitializationMode``).
-A source earlier in the order has left initialization mode already, so what is set are its
-initial outputs; a source later in the order (a broken cycle), and a component feeding itself,
-is still in initialization mode and gives what it computes from the values set so far. The
-first row of the results, at the start time, is read after all have left initialization mode.
+values of their sources (over a bound or ``--set`` value of the same input), then it leaves
+initialization mode (``fmi2ExitInitializationMode``). A source earlier in the order has left
+initialization mode already, so what is set are its initial outputs; a source later in the
+order (a broken cycle), and a component feeding itself, is still in initialization mode and
+gives what it computes from the values set so far. The first row of the results, at the start
+time, is read after all have left initialization mode.
 
 Communication steps, from t_k = start + k·h to t_k+1 (the last one shortened to end at stop):
 
@@ -71,7 +76,14 @@ the FMU refuses, e.g. one outside its valid range, is such an error). Mistakes f
 any FMU is called (an SSP the runner cannot read, an unknown component or variable in a
 connection, ``--set`` or ``--record``, a value of the wrong type) are a RunError without
 results (exit status 2). What SSP says to ignore (a bound parameter the FMU does not have) is
-a :class:`RunWarning`.
+a :class:`RunWarning`, and so is a message an FMU logs with status fmi2Warning during a call
+that succeeds (named by the component, with the call and the time; a message that comes again
+is warned about once, and once more at the end of the run with how often it came). The command
+line prints the warnings to stderr when the run ends (``warning: ...``).
+
+Variables are told apart by their base type and value reference, (Real | Integer | Boolean |
+String, vr), an Enumeration counting as an Integer: FMI 2.0 (section 2.2.7) makes a value
+reference unique only within its base type.
 """
 
 from __future__ import annotations
@@ -107,7 +119,8 @@ STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
 
 
 class RunWarning(UserWarning):
-    """Something in the SSP that SSP says to ignore, e.g. a bound parameter the FMU lacks."""
+    """Something in the SSP that SSP says to ignore, e.g. a bound parameter the FMU lacks, or a
+    warning an FMU logged (fmi2Warning) during a call that succeeded."""
 
 
 class RunError(Exception):
@@ -239,12 +252,12 @@ def _bindings_of(element: ET.Element, ssd_dir: str, owner: str | None) -> list[B
                 continue
         if root.tag != _q(SSV, "ParameterSet"):
             raise RunError(f"{origin}: not an ssv:ParameterSet")
+        # SSP 1.0: "the specified prefix is prepended to all names in the parameter source prior
+        # to processing the normal name resolution" (e.g. "Wind." on a system-level binding of a
+        # parameter set written for the component Wind).
         prefix = b.get("prefix", "")
         for name, kind, value in _parameter_set(root, origin):
-            if prefix:
-                if not name.startswith(prefix):
-                    continue  # SSP: names without the prefix are not for this binding
-                name = name[len(prefix):]
+            name = prefix + name
             if owner is None:
                 component, _, variable = name.partition(".")
                 if not variable:
@@ -336,6 +349,8 @@ class Component:
         self.variables = {v.name: v for v in self.md.modelVariables}
         self.units = {u.name: u for u in self.md.unitDefinitions}
         self.messages: list[str] = []
+        self.new_warnings: list[str] = []  # fmi2Warning messages not yet reported
+        self.warned: dict[str, int] = {}  # every fmi2Warning message reported: how often it came
         self.unzip_dir = extract(spec.source, unzip_dir)
         self.fmu: FMU2Slave | None = None
         self.time = 0.0
@@ -355,6 +370,8 @@ class Component:
         text = message.decode("utf-8", "replace") if message else ""
         label = STATUS[status] if 0 <= status < len(STATUS) else str(status)
         self.messages.append(f"[{label}] {category.decode('utf-8', 'replace') if category else ''}: {text}")
+        if status == 1:  # fmi2Warning
+            self.new_warnings.append(text)
 
     def instantiate(self, callbacks: fmi2CallbackFunctions):
         self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzip_dir,
@@ -362,15 +379,36 @@ class Component:
         self.call("fmi2Instantiate", lambda: self.fmu.instantiate(callbacks=callbacks))
 
     def call(self, function: str, f):
-        """Calls the FMU; a failure becomes a RunError with what the FMU logged."""
+        """Calls the FMU; a failure becomes a RunError with what the FMU logged, a warning it
+        logged during a call that succeeds a RunWarning."""
         before = len(self.messages)
+        self.new_warnings.clear()
         try:
-            return f()
+            result = f()
         except FMICallException as e:
+            self.new_warnings.clear()  # they are in the error's text
             status = STATUS[e.status] if 0 <= e.status < len(STATUS) else str(e.status)
             raise self.error(f"{function} returned {status}", before) from None
         except Exception as e:
+            self.new_warnings.clear()
             raise self.error(f"{function} failed: {e}", before) from None
+        if self.new_warnings:
+            self.report_warnings(function)
+        return result
+
+    def report_warnings(self, function: str):
+        """A RunWarning for each fmi2Warning message logged by the last call, the first time it
+        comes (`warned` counts the repetitions, for :meth:`report_repetitions`)."""
+        for text in self.new_warnings:
+            self.warned[text] = self.warned.get(text, 0) + 1
+            if self.warned[text] == 1:
+                warnings.warn(RunWarning(f"{self.name}: {text} (fmi2Warning in {function} at t = {self.time:.6g} s)"))
+        self.new_warnings.clear()
+
+    def report_repetitions(self):
+        for text, count in self.warned.items():
+            if count > 1:
+                warnings.warn(RunWarning(f"{self.name}: {text} (fmi2Warning, {count} times in all)"))
 
     def error(self, what: str, since: int = 0) -> RunError:
         logged = [m for m in self.messages[since:] if not m.startswith("[OK]")] or self.messages[since:]
@@ -454,7 +492,9 @@ def _base(unit) -> tuple:
 
 @dataclass
 class _Link:
-    """A connection, resolved: what to read where, and how to pass it on."""
+    """A connection, resolved: what to read where, and how to pass it on. `kind` is the base
+    type of both ends (an Enumeration an Integer): with the value reference, the key of a
+    variable (FMI 2.0 makes value references unique only per base type)."""
     source: Component
     source_vr: int
     target_vr: int
@@ -462,24 +502,45 @@ class _Link:
     factor: float
     offset: float
 
-    def value(self, latest: dict[int, Any]):
-        x = latest[self.source_vr]
+    def value(self, latest: dict[tuple[str, int], Any]):
+        x = latest[(self.kind, self.source_vr)]
         if self.kind == "Real" and (self.factor != 1.0 or self.offset != 0.0):
             return self.factor * x + self.offset
         return x
 
 
 def signal_flow_order(names: list[str], edges: Iterable[tuple[str, str]]) -> list[str]:
-    """A topological order of `names` under `edges` (source, target); ties and cycles are
-    resolved by the order of `names` (see the module's docstring)."""
-    preds = {n: set() for n in names}
+    """A topological order of `names` under `edges` (source, target); ties are resolved by the
+    order of `names`, and a cycle is broken at the first remaining name that lies on a cycle of
+    the remaining names (see the module's docstring)."""
+    preds: dict[str, set] = {n: set() for n in names}
+    succs: dict[str, set] = {n: set() for n in names}
     for a, b in edges:
         if a != b:
             preds[b].add(a)
+            succs[a].add(b)
+
+    def on_cycle(n: str, done: set) -> bool:
+        """Whether `n` is reachable from itself through names not yet `done`."""
+        seen, stack = set(), [m for m in succs[n] if m not in done]
+        while stack:
+            m = stack.pop()
+            if m == n:
+                return True
+            if m not in seen:
+                seen.add(m)
+                stack.extend(x for x in succs[m] if x not in done and x not in seen)
+        return False
+
     order, done = [], set()
     while len(order) < len(names):
         ready = [n for n in names if n not in done and preds[n] <= done]
-        n = ready[0] if ready else next(n for n in names if n not in done)  # a cycle: break it here
+        if ready:
+            n = ready[0]
+        else:
+            # Every remaining name has a remaining predecessor, so a cycle remains: break it at
+            # the first name on one (not at a name only downstream of it).
+            n = next(n for n in names if n not in done and on_cycle(n, done))
         order.append(n)
         done.add(n)
     return order
@@ -510,7 +571,8 @@ class Master:
                 if link.source_vr not in vrs:
                     vrs.append(link.source_vr)
             self.read[name] = by_type
-        self.latest: dict[str, dict[int, Any]] = {n: {} for n in self.components}
+        # The latest value of each variable read, by (base type, value reference).
+        self.latest: dict[str, dict[tuple[str, int], Any]] = {n: {} for n in self.components}
 
     def _link(self, c: Connection, driven: dict):
         what = f"connection {c.start[0]}.{c.start[1]} -> {c.end[0]}.{c.end[1]}"
@@ -570,7 +632,7 @@ class Master:
         """Reads `comp`'s outputs (and the variables its links read) into `latest`."""
         latest = self.latest[comp.name]
         for kind, vrs in self.read[comp.name].items():
-            latest.update(zip(vrs, comp.get_values(kind, vrs)))
+            latest.update(zip(((kind, vr) for vr in vrs), comp.get_values(kind, vrs)))
 
     def inputs_of(self, comp: Component, fresh: bool) -> dict[str, tuple[list[int], list]]:
         """The values of `comp`'s connected inputs from its sources' latest outputs; with
@@ -669,6 +731,7 @@ def run(ssp_path: str, stop: float | None = None, step: float | None = None, alg
     finally:
         if master is not None:
             for c in master.components.values():
+                c.report_repetitions()
                 c.free()
         shutil.rmtree(work_dir, ignore_errors=True)
 
@@ -701,7 +764,8 @@ def _simulate(master: Master, start: float, stop: float, h: float, algorithm: st
         if v.valueReference not in master.read[c.name].get(kind, []):
             extra.setdefault(c.name, {}).setdefault(kind, []).append(v.valueReference)
 
-    # The values to set before initialization: bindings, then overrides, typed and checked.
+    # The values to set: bindings, then overrides, typed and checked; those of the inputs are
+    # set in initialization mode, the others (parameters, initial exact or approx) before it.
     values: dict[str, list[tuple[Any, Any, str]]] = {n: [] for n in master.components}
     for b in master.spec.bindings:
         comp = master.components.get(b.component)
@@ -733,11 +797,13 @@ def _simulate(master: Master, start: float, stop: float, h: float, algorithm: st
         extra_values = {}
         for name, by_type in extra.items():
             for kind, vrs in by_type.items():
-                extra_values.update({(name, vr): x for vr, x in zip(vrs, master.components[name].get_values(kind, vrs))})
+                extra_values.update({(name, kind, vr): x
+                                     for vr, x in zip(vrs, master.components[name].get_values(kind, vrs))})
         row = [t]
         for c, v in columns:
+            key = (_kind(v), v.valueReference)
             latest = master.latest[c.name]
-            row.append(latest[v.valueReference] if v.valueReference in latest else extra_values[(c.name, v.valueReference)])
+            row.append(latest[key] if key in latest else extra_values[(c.name, *key)])
         rows[k] = tuple(row)
         done = k + 1
 
@@ -747,9 +813,13 @@ def _simulate(master: Master, start: float, stop: float, h: float, algorithm: st
             comp.instantiate(master.callbacks)
             comp.call("fmi2SetupExperiment", lambda: comp.fmu.setupExperiment(startTime=start, stopTime=stop))
             for v, value, origin in values[comp.name]:
-                comp.set_values({_kind(v): ([v.valueReference], [value])})
+                if v.causality != "input":
+                    comp.set_values({_kind(v): ([v.valueReference], [value])})
         for comp in master.order:
             comp.call("fmi2EnterInitializationMode", comp.fmu.enterInitializationMode)
+            for v, value, origin in values[comp.name]:
+                if v.causality == "input":
+                    comp.set_values({_kind(v): ([v.valueReference], [value])})
         for comp in master.order:
             comp.set_values(master.inputs_of(comp, fresh=True))
             comp.call("fmi2ExitInitializationMode", comp.fmu.exitInitializationMode)
@@ -817,16 +887,25 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
     args = parser.parse_args(argv)
     record = [r.strip() for r in args.record.split(",") if r.strip()] if args.record else None
-    try:
-        rows = run(args.ssp, stop=args.stop, step=args.step, algorithm=args.algorithm, overrides=args.set,
-                   record=record, start=args.start, progress=not args.quiet)
-    except RunError as e:
-        print(f"error: {e}", file=sys.stderr)
-        if e.results is None:
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", RunWarning)  # the runner reports each message once
+        try:
+            rows, error = run(args.ssp, stop=args.stop, step=args.step, algorithm=args.algorithm, overrides=args.set,
+                              record=record, start=args.start, progress=not args.quiet), None
+        except RunError as e:
+            rows, error = None, e
+    for w in caught:
+        if issubclass(w.category, RunWarning):
+            print(f"warning: {w.message}", file=sys.stderr)
+        else:
+            sys.stderr.write(warnings.formatwarning(w.message, w.category, w.filename, w.lineno, w.line))
+    if error is not None:
+        print(f"error: {error}", file=sys.stderr)
+        if error.results is None:
             return 2
-        if args.out and len(e.results):
-            write_csv(e.results, args.out)
-            print(f"the {len(e.results)} rows computed before the error are in {args.out}", file=sys.stderr)
+        if args.out and len(error.results):
+            write_csv(error.results, args.out)
+            print(f"the {len(error.results)} rows computed before the error are in {args.out}", file=sys.stderr)
         return 1
     if args.out:
         write_csv(rows, args.out)

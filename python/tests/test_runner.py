@@ -1,10 +1,14 @@
 """The SSPs in dist/ and the runner: schema validity, both master algorithms, the same numbers
 as libcosim, overrides, errors with the FMU's message, reproducible seeds, and an SSP written
-by another tool's conventions (.ssv file, system-level binding, linear transformation)."""
+by another tool's conventions (.ssv file, system-level binding, linear transformation); the
+master's bookkeeping by base type and value reference, when inputs are set, and the FMUs'
+warnings."""
 
 import glob
 import math
 import os
+import re
+import shutil
 import subprocess
 import sys
 import zipfile
@@ -15,6 +19,7 @@ from conftest import ROOT, dist
 from fmpy import read_model_description
 from lxml import etree
 
+import flightfmu.runner as runner_module
 from flightfmu.runner import RunError, RunWarning, read_ssd, run, signal_flow_order
 
 SCHEMA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "schema", "ssp1.0")
@@ -220,6 +225,8 @@ def test_signal_flow_order_sorts_topologically_and_breaks_cycles_in_ssd_order():
     assert signal_flow_order(["S", "P", "W"], [("W", "P"), ("P", "S"), ("P", "P")]) == ["W", "P", "S"]
     # A controller C and a plant P in a loop, the wind W into P: the cycle breaks at C, first in the SSD.
     assert signal_flow_order(["C", "P", "W"], [("C", "P"), ("P", "C"), ("W", "P")]) == ["W", "C", "P"]
+    # D, first in the SSD, is fed by the loop of C and P but is not on it: the loop breaks at C.
+    assert signal_flow_order(["D", "C", "P"], [("C", "P"), ("P", "C"), ("P", "D")]) == ["C", "P", "D"]
 
 
 SSD_BY_HAND = """<?xml version="1.0" encoding="UTF-8"?>
@@ -232,8 +239,16 @@ SSD_BY_HAND = """<?xml version="1.0" encoding="UTF-8"?>
           <ParameterSet xmlns="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="sys">
             <Parameters>
               <Parameter name="gust.gust_length"><Real value="2"/></Parameter>
-              <Parameter name="meter.h_bias"><Real value="0.5"/></Parameter>
-              <Parameter name="meter.no_such_thing"><Real value="1"/></Parameter>
+            </Parameters>
+          </ParameterSet>
+        </ParameterValues>
+      </ParameterBinding>
+      <ParameterBinding prefix="meter.">
+        <ParameterValues>
+          <ParameterSet xmlns="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="meter">
+            <Parameters>
+              <Parameter name="h_bias"><Real value="0.5"/></Parameter>
+              <Parameter name="no_such_thing"><Real value="1"/></Parameter>
             </Parameters>
           </ParameterSet>
         </ParameterValues>
@@ -260,18 +275,18 @@ SSD_BY_HAND = """<?xml version="1.0" encoding="UTF-8"?>
 SSV_BY_HAND = """<?xml version="1.0" encoding="UTF-8"?>
 <ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="gust">
   <ssv:Parameters>
-    <ssv:Parameter name="gust_gust_start"><ssv:Real value="1"/></ssv:Parameter>
-    <ssv:Parameter name="gust_gust_length"><ssv:Real value="10"/></ssv:Parameter>
-    <ssv:Parameter name="gust_gust_down"><ssv:Real value="3"/></ssv:Parameter>
-    <ssv:Parameter name="other_tool_setting"><ssv:Real value="1"/></ssv:Parameter>
+    <ssv:Parameter name="start"><ssv:Real value="1"/></ssv:Parameter>
+    <ssv:Parameter name="length"><ssv:Real value="10"/></ssv:Parameter>
+    <ssv:Parameter name="down"><ssv:Real value="3"/></ssv:Parameter>
   </ssv:Parameters>
 </ssv:ParameterSet>
 """
 
 
 def test_an_ssp_in_other_conventions_runs(tmp_path):
-    """Default namespaces, an .ssv file with a prefix, a system-level binding that wins over
-    the component's, a linear transformation on a connection, no connectors, no step size."""
+    """Default namespaces, an .ssv file with a prefix (SSP: prepended to every name in it), a
+    system-level binding that wins over the component's and one with a "Component." prefix, a
+    linear transformation on a connection, no connectors, no step size."""
     path = tmp_path / "ByHand.ssp"
     with zipfile.ZipFile(path, "w") as z:
         z.writestr("SystemStructure.ssd", SSD_BY_HAND)
@@ -282,6 +297,11 @@ def test_an_ssp_in_other_conventions_runs(tmp_path):
     assert ssd_schema.validate(etree.fromstring(SSD_BY_HAND.encode())), ssd_schema.error_log
     with pytest.raises(RunError, match="no default step size"):
         run(str(path))
+    with zipfile.ZipFile(path) as z:
+        z.extractall(tmp_path / "unpacked")
+    bindings = [(b.component, b.variable, b.value) for b in read_ssd(str(tmp_path / "unpacked")).bindings]
+    assert bindings == [("gust", "gust_start", 1.0), ("gust", "gust_length", 10.0), ("gust", "gust_down", 3.0),
+                        ("gust", "gust_length", 2.0), ("meter", "h_bias", 0.5), ("meter", "no_such_thing", 1.0)]
     with pytest.warns(RunWarning, match="meter.no_such_thing"):
         rows = run(str(path), step=0.5)
     assert rows["time"][-1] == 4.0
@@ -289,3 +309,245 @@ def test_an_ssp_in_other_conventions_runs(tmp_path):
     np.testing.assert_allclose(rows["gust.wind_d"], [0, 0, 0, 1.5, 3, 1.5, 0, 0, 0], atol=1e-12)
     # h = -2·wind_d + 100 + bias 0.5; Gauss-Seidel steps the gust first: the same instant.
     np.testing.assert_allclose(rows["meter.h"], -2 * rows["gust.wind_d"] + 100.5, atol=1e-12)
+
+
+# --- Value references are unique per base type only (FMI 2.0 section 2.2.7) -------------------
+
+def _model_description(name: str, variables: list[tuple[str, int, str, str, str]]) -> str:
+    """A Co-Simulation model description; variables: (name, vr, type, causality, start)."""
+    scalars = []
+    for var, vr, kind, causality, start in variables:
+        variability = "continuous" if kind == "Real" else "discrete"
+        if causality == "parameter":
+            variability = "fixed"
+        value = f' start="{start}"' if start else ""
+        scalars.append(f'    <ScalarVariable name="{var}" valueReference="{vr}" causality="{causality}" '
+                       f'variability="{variability}"><{kind}{value}/></ScalarVariable>')
+    outputs = "".join(f'<Unknown index="{i + 1}"/>' for i, v in enumerate(variables) if v[3] == "output")
+    return f"""<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="{name}" guid="{{{name}}}" variableNamingConvention="flat">
+  <CoSimulation modelIdentifier="{name}" canHandleVariableCommunicationStepSize="true"/>
+  <ModelVariables>
+{chr(10).join(scalars)}
+  </ModelVariables>
+  <ModelStructure><Outputs>{outputs}</Outputs></ModelStructure>
+</fmiModelDescription>
+"""
+
+
+# Every base type uses value reference 0 (and 1): Source's outputs x, n and b all have vr 0.
+SOURCE_VARIABLES = [("x", 0, "Real", "output", ""), ("n", 0, "Integer", "output", ""),
+                    ("b", 0, "Boolean", "output", ""), ("gain", 1, "Real", "parameter", "1")]
+SINK_VARIABLES = [("u", 0, "Real", "input", "0"), ("m", 0, "Integer", "input", "0"),
+                  ("c", 0, "Boolean", "input", "false"), ("y", 1, "Real", "output", ""),
+                  ("k", 1, "Integer", "output", ""), ("d", 1, "Boolean", "output", "")]
+
+
+class FakeSlave:
+    """fmpy's FMU2Slave for the two models above, in Python, keeping its values by (type, vr)
+    and refusing what FMI 2.0 refuses: an input set in the Instantiated state (section 4.2.4),
+    a type or value reference the model does not have."""
+
+    def __init__(self, guid, unzipDirectory, modelIdentifier, instanceName):
+        self.model, self.instanceName, self.component = modelIdentifier, instanceName, None
+        variables = SOURCE_VARIABLES if modelIdentifier == "Source" else SINK_VARIABLES
+        self.causality = {(kind, vr): causality for _, vr, kind, causality, _ in variables}
+        self.values = {("Real", 1): 1.0, ("Real", 0): 0.0, ("Integer", 0): 0, ("Boolean", 0): False}
+        self.state, self.t = None, 0.0
+
+    def instantiate(self, callbacks=None, **kwargs):
+        self.component, self.state = object(), "Instantiated"
+
+    def setupExperiment(self, startTime=0.0, stopTime=None, **kwargs):
+        self.t = startTime
+
+    def enterInitializationMode(self):
+        self.state = "InitializationMode"
+
+    def exitInitializationMode(self):
+        self.state = "StepComplete"
+
+    def doStep(self, currentCommunicationPoint, communicationStepSize, **kwargs):
+        assert currentCommunicationPoint == pytest.approx(self.t)
+        self.t = currentCommunicationPoint + communicationStepSize
+
+    def terminate(self):
+        self.state = "Terminated"
+
+    def freeInstance(self):
+        self.component = None
+
+    def freeLibrary(self):
+        pass
+
+    def _outputs(self):
+        v = self.values
+        if self.model == "Source":  # x = gain·(1.5 + t), n = 7 + 10·t, b = t ≥ 0.25
+            return {("Real", 0): v[("Real", 1)] * (1.5 + self.t), ("Integer", 0): 7 + int(round(10 * self.t)),
+                    ("Boolean", 0): self.t >= 0.25}
+        return {("Real", 1): v[("Real", 0)], ("Integer", 1): v[("Integer", 0)], ("Boolean", 1): v[("Boolean", 0)]}
+
+    def _set(self, kind, vrs, values):
+        for vr, value in zip(vrs, values):
+            causality = self.causality.get((kind, vr))
+            if causality not in ("parameter", "input") or (causality == "input" and self.state == "Instantiated"):
+                raise runner_module.FMICallException(function=f"fmi2Set{kind}", status=3)
+            self.values[(kind, vr)] = value
+
+    def _get(self, kind, vrs):
+        outputs = self._outputs()
+        if any((kind, vr) not in self.causality for vr in vrs):
+            raise runner_module.FMICallException(function=f"fmi2Get{kind}", status=3)
+        return [outputs.get((kind, vr), self.values.get((kind, vr))) for vr in vrs]
+
+    def setReal(self, vrs, values):
+        self._set("Real", vrs, [float(x) for x in values])
+
+    def setInteger(self, vrs, values):
+        self._set("Integer", vrs, [int(x) for x in values])
+
+    def setBoolean(self, vrs, values):
+        self._set("Boolean", vrs, [bool(x) for x in values])
+
+    def getReal(self, vrs):
+        return [float(x) for x in self._get("Real", vrs)]
+
+    def getInteger(self, vrs):
+        return [int(x) for x in self._get("Integer", vrs)]
+
+    def getBoolean(self, vrs):
+        return [bool(x) for x in self._get("Boolean", vrs)]
+
+
+SSD_SAME_VRS = """<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="SameVrs">
+  <ssd:System name="SameVrs">
+    <ssd:Elements>
+      <ssd:Component name="Source" source="Source.fmu">
+        <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>
+          <ssv:ParameterSet version="1.0" name="Source"><ssv:Parameters>
+            <ssv:Parameter name="gain"><ssv:Real value="2"/></ssv:Parameter>
+          </ssv:Parameters></ssv:ParameterSet>
+        </ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>
+      </ssd:Component>
+      <ssd:Component name="Sink" source="Sink.fmu"/>
+    </ssd:Elements>
+    <ssd:Connections>
+      <ssd:Connection startElement="Source" startConnector="x" endElement="Sink" endConnector="u"/>
+      <ssd:Connection startElement="Source" startConnector="n" endElement="Sink" endConnector="m"/>
+      <ssd:Connection startElement="Source" startConnector="b" endElement="Sink" endConnector="c"/>
+    </ssd:Connections>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime="0.5"/>
+</ssd:SystemStructureDescription>
+"""
+
+
+def test_variables_of_different_types_with_the_same_value_reference_are_kept_apart(tmp_path, monkeypatch):
+    for name, variables in (("Source", SOURCE_VARIABLES), ("Sink", SINK_VARIABLES)):
+        with zipfile.ZipFile(tmp_path / f"{name}.fmu", "w") as z:
+            z.writestr("modelDescription.xml", _model_description(name, variables))
+    (tmp_path / "SystemStructure.ssd").write_text(SSD_SAME_VRS)
+    monkeypatch.setattr(runner_module, "FMU2Slave", FakeSlave)
+    for algorithm in ("gauss-seidel", "jacobi"):
+        rows = run(str(tmp_path), step=0.1, algorithm=algorithm,
+                   record=["Source.x", "Source.n", "Source.b", "Source.gain", "Sink.u", "Sink.y", "Sink.k", "Sink.d"])
+        t = rows["time"]
+        np.testing.assert_allclose(rows["Source.x"], 2 * (1.5 + t))
+        np.testing.assert_array_equal(rows["Source.n"], 7 + np.round(10 * t).astype(int))
+        np.testing.assert_array_equal(rows["Source.b"], t >= 0.25)
+        assert np.all(rows["Source.gain"] == 2.0)
+        shift = 0 if algorithm == "gauss-seidel" else 1  # Jacobi: the source's previous values
+        np.testing.assert_allclose(rows["Sink.y"][shift:], rows["Source.x"][:len(t) - shift])
+        np.testing.assert_array_equal(rows["Sink.u"], rows["Sink.y"])
+        np.testing.assert_array_equal(rows["Sink.k"][shift:], rows["Source.n"][:len(t) - shift])
+        np.testing.assert_array_equal(rows["Sink.d"][shift:], rows["Source.b"][:len(t) - shift])
+    rows = run(str(tmp_path), step=0.1)  # every output, by default
+    assert rows.dtype.names == ("time", "Source.x", "Source.n", "Source.b", "Sink.y", "Sink.k", "Sink.d")
+    assert rows["Source.n"][-1] == 12 and rows["Sink.k"][-1] == 12 and rows["Sink.d"][-1]
+
+
+# --- When values are set ----------------------------------------------------------------------
+
+SSD_INPUT_BINDING = """<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="InputBinding">
+  <ssd:System name="InputBinding">
+    <ssd:Elements>
+      <ssd:Component name="gust" source="Wind.fmu"/>
+      <ssd:Component name="meter" source="Sensors.fmu">
+        <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>
+          <ssv:ParameterSet version="1.0" name="meter"><ssv:Parameters>
+            <ssv:Parameter name="vt_true"><ssv:Real value="100"/></ssv:Parameter>
+            <ssv:Parameter name="vt_bias"><ssv:Real value="0.5"/></ssv:Parameter>
+          </ssv:Parameters></ssv:ParameterSet>
+        </ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>
+      </ssd:Component>
+    </ssd:Elements>
+    <ssd:Connections>
+      <ssd:Connection startElement="gust" startConnector="wind_d" endElement="meter" endConnector="h_true"
+          suppressUnitConversion="true"/>
+    </ssd:Connections>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime="1"/>
+</ssd:SystemStructureDescription>
+"""
+
+
+def test_parameters_are_set_before_initialization_mode_and_inputs_in_it(tmp_path, monkeypatch):
+    """FMI 2.0 section 4.2.4: in the Instantiated state only variables with initial exact or
+    approx may be set, and an input has no initial; in initialization mode inputs may be set."""
+    calls = []
+
+    class FMU2Recording(runner_module.FMU2Slave):  # fmpy finds the FMI functions by the "FMU2" name
+        def enterInitializationMode(self):
+            calls.append((self.instanceName, "enter", ()))
+            return super().enterInitializationMode()
+
+        def setReal(self, vr, value):
+            calls.append((self.instanceName, "setReal", tuple(vr)))
+            return super().setReal(vr, value)
+
+    shutil.copy(dist("Wind.fmu"), tmp_path / "Wind.fmu")
+    shutil.copy(dist("Sensors.fmu"), tmp_path / "Sensors.fmu")
+    (tmp_path / "SystemStructure.ssd").write_text(SSD_INPUT_BINDING)
+    monkeypatch.setattr(runner_module, "FMU2Slave", FMU2Recording)
+    rows = run(str(tmp_path), step=0.5, overrides={"meter.alpha_true": 0.125, "gust.gust_down": 2.0},
+               record=["meter.vt", "meter.alpha", "meter.h"])
+    np.testing.assert_array_equal(rows["meter.vt"], 100.5)  # the bound input, plus the bound bias
+    np.testing.assert_array_equal(rows["meter.alpha"], 0.125)  # the --set input
+    vr = {v.name: v.valueReference for v in read_model_description(dist("Sensors.fmu")).modelVariables}
+    wind_vr = {v.name: v.valueReference for v in read_model_description(dist("Wind.fmu")).modelVariables}
+    for instance, parameters, inputs in (("meter", [vr["vt_bias"]], [vr["vt_true"], vr["alpha_true"], vr["h_true"]]),
+                                         ("gust", [wind_vr["gust_down"]], [])):
+        mine = [(f, vrs) for name, f, vrs in calls if name == instance]
+        enter = mine.index(("enter", ()))
+        for x in parameters:
+            assert any(x in vrs for _, vrs in mine[:enter]), f"{instance}: parameter {x} not set before initialization"
+        for x in inputs:
+            assert not any(x in vrs for _, vrs in mine[:enter]), f"{instance}: input {x} set in the Instantiated state"
+            assert any(x in vrs for _, vrs in mine[enter:]), f"{instance}: input {x} never set"
+
+
+# --- The FMUs' warnings -----------------------------------------------------------------------
+
+def test_a_warning_the_fmu_logs_is_a_run_warning_and_printed_once_by_the_command_line(ssp):
+    # An elevator limit of 0.01 rad is less than the trim needs: the F16 warns (and flies on).
+    with pytest.warns(RunWarning) as caught:
+        rows = run(ssp, stop=0.1, overrides={"F16.elevator_limit": 0.01}, record=["F16.vt"])
+    assert len(rows) == 11
+    messages = [str(w.message) for w in caught]
+    assert re.match(r"F16: the trim needs elevator .* beyond its limit .* \(fmi2Warning in fmi2\w+ at t = 0 s\)$",
+                    messages[0]), messages
+    assert all(m.startswith("F16: the trim needs elevator") for m in messages) and len(messages) <= 2, messages
+    status, err = runner(ssp, "--stop", "0.1", "--set", "F16.elevator_limit=0.01", "--quiet")
+    assert status == 0, err
+    lines = err.splitlines()
+    trim = [line for line in lines if "the trim needs elevator" in line]
+    assert trim and all(line.startswith("warning: F16: the trim needs elevator") for line in trim), err
+    # Once where it first came, then once with how often it came (the trim is logged again
+    # when the F16 leaves initialization mode), never once a line per repetition.
+    assert len(trim) <= 2 and len(set(lines)) == len(lines), err
+    if len(trim) == 2:
+        assert "times in all" in trim[1], err
