@@ -494,3 +494,19 @@ fn a_state_is_freed_by_the_instance_that_made_it() {
     let _left = a.get_state();
     drop(a);
 }
+
+#[test]
+fn a_trim_that_cannot_converge_is_an_error_with_its_residual_and_can_be_corrected() {
+    let fmu = Fmu::load("F16", "trimfail");
+    let mut f16 = fmu.instantiate("f16");
+    assert_eq!(f16.setup(0.0), fmi2OK);
+    assert_eq!(f16.enter_init(), fmi2OK);
+    assert_eq!(f16.set_real("vt_0", 30.0), fmi2OK); // far too slow to fly level
+    assert_eq!(f16.exit_init(), fmi2Error);
+    let m = f16.last_message();
+    assert!(m.contains("fmi2ExitInitializationMode") && m.contains("trim") && m.contains("residual"), "{m}");
+    // Still in initialization mode: a flyable speed, and it goes on.
+    assert_eq!(f16.set_real("vt_0", 150.0), fmi2OK);
+    assert_eq!(f16.exit_init(), fmi2OK, "{}", f16.last_message());
+    f16.step(0.01);
+}
