@@ -20,3 +20,27 @@ def quiet_libcosim():
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
 
     log_output_level(CosimLogLevel.WARNING)
+
+
+def assert_libcosim_matches(ssp: str, ours, checked: dict, step: float, stop: float):
+    """Runs `ssp` in libcosim and compares, at every step, the variables `checked`
+    ({component: (FMU file, [names])}) with the runner's results `ours`, to 1e-9."""
+    import numpy as np
+    from fmpy import read_model_description
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+
+    execution = CosimExecution.from_ssp_file(ssp_path=ssp, step_size=int(round(step * 1e9)))
+    observer = CosimObserver.create_last_value()
+    assert execution.add_observer(observer=observer)
+    slaves = {info.name.decode(): info.index for info in execution.slave_infos()}
+    vrs = {}
+    for component, (fmu, names) in checked.items():
+        by_name = {v.name: v.valueReference for v in read_model_description(dist(fmu)).modelVariables}
+        vrs[component] = [by_name[n] for n in names]
+    for k in range(int(round(stop / step))):
+        assert execution.step()
+        for component, (_, names) in checked.items():
+            theirs = observer.last_real_values(slave_index=slaves[component], variable_references=vrs[component])
+            mine = [ours[f"{component}.{n}"][k + 1] for n in names]
+            np.testing.assert_allclose(theirs, mine, rtol=1e-9, atol=1e-9, err_msg=f"{component} at step {k}")

@@ -4,8 +4,7 @@
 
 import numpy as np
 import pytest
-from conftest import dist
-from fmpy import read_model_description
+from conftest import assert_libcosim_matches, dist
 
 from flightfmu import vtol
 
@@ -55,25 +54,8 @@ def test_the_mission_hovers_on_each_waypoint_and_touches_down_softly(mission):
 
 @pytest.mark.parametrize("ssp, stop", [(vtol.ATTITUDE_SSP, 15.0), (vtol.MISSION_SSP, 100.0)])
 def test_libcosim_gives_the_runners_numbers_with_the_jacobi_algorithm(ssp, stop):
-    from libcosimpy.CosimExecution import CosimExecution
-    from libcosimpy.CosimObserver import CosimObserver
-
-    step = 0.01  # the whole flight
-    ours = vtol.fly(ssp, algorithm="jacobi", stop=stop)
-    execution = CosimExecution.from_ssp_file(ssp_path=dist(ssp), step_size=int(round(step * 1e9)))
-    observer = CosimObserver.create_last_value()
-    assert execution.add_observer(observer=observer)
-    slaves = {info.name.decode(): info.index for info in execution.slave_infos()}
-    checked = {"DuctedFan": ("DuctedFan.fmu", ["theta", "phi", "h", "pos_n", "rotor_speed"]),
-               "Attitude": ("VtolAttitude.fmu", ["vane1_cmd", "rotor_speed_cmd"]),
-               "Guidance": ("VtolGuidance.fmu", ["theta_cmd", "h_cmd"])}
-    vrs = {}
-    for component, (fmu, names) in checked.items():
-        by_name = {v.name: v.valueReference for v in read_model_description(dist(fmu)).modelVariables}
-        vrs[component] = [by_name[n] for n in names]
-    for k in range(int(round(stop / step))):
-        assert execution.step()
-        for component, (_, names) in checked.items():
-            theirs = observer.last_real_values(slave_index=slaves[component], variable_references=vrs[component])
-            mine = [ours[f"{component}.{n}"][k + 1] for n in names]
-            np.testing.assert_allclose(theirs, mine, rtol=1e-9, atol=1e-9, err_msg=f"{component} at step {k}")
+    ours = vtol.fly(ssp, algorithm="jacobi", stop=stop)  # the whole flight
+    assert_libcosim_matches(dist(ssp), ours, {
+        "DuctedFan": ("DuctedFan.fmu", ["theta", "phi", "h", "pos_n", "rotor_speed"]),
+        "Attitude": ("VtolAttitude.fmu", ["vane1_cmd", "rotor_speed_cmd"]),
+        "Guidance": ("VtolGuidance.fmu", ["theta_cmd", "h_cmd"])}, step=0.01, stop=stop)

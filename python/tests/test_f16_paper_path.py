@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 import pytest
-from conftest import dist
+from conftest import assert_libcosim_matches, dist
 
 from flightfmu import paper_path
 
@@ -39,31 +39,12 @@ def test_after_the_wind_step_the_path_barely_moves_and_the_nose_turns_into_the_w
 
 
 def test_libcosim_gives_the_runners_numbers_with_the_jacobi_algorithm():
-    from libcosimpy.CosimExecution import CosimExecution
-    from libcosimpy.CosimObserver import CosimObserver
-    from fmpy import read_model_description
-
-    ssp = dist(paper_path.SSP)
     stop, step = 60.0, 0.01  # the whole flight
     ours = paper_path.fly(algorithm="jacobi", stop=stop, step=step)
-    execution = CosimExecution.from_ssp_file(ssp_path=ssp, step_size=int(round(step * 1e9)))
-    observer = CosimObserver.create_last_value()
-    assert execution.add_observer(observer=observer)
-    slaves = {info.name.decode(): info.index for info in execution.slave_infos()}
-    checked = {"F16": ["vt", "alpha", "theta", "pos_n", "h", "q"], "Guidance": ["nz_cmd", "path_error"],
-               "Autopilot": ["elevator_cmd", "throttle_cmd"]}
-    vrs = {}
-    for component, names in checked.items():
-        md = read_model_description(dist({"F16": "F16.fmu", "Guidance": "FixedWingGuidance.fmu",
-                                          "Autopilot": "FixedWingAutopilot.fmu"}[component]))
-        by_name = {v.name: v.valueReference for v in md.modelVariables}
-        vrs[component] = [by_name[n] for n in names]
-    for k in range(int(round(stop / step))):
-        assert execution.step()
-        for component, names in checked.items():
-            theirs = observer.last_real_values(slave_index=slaves[component], variable_references=vrs[component])
-            mine = [ours[f"{component}.{n}"][k + 1] for n in names]
-            np.testing.assert_allclose(theirs, mine, rtol=1e-9, atol=1e-9, err_msg=f"{component} at step {k}")
+    assert_libcosim_matches(dist(paper_path.SSP), ours, {
+        "F16": ("F16.fmu", ["vt", "alpha", "theta", "pos_n", "h", "q"]),
+        "Guidance": ("FixedWingGuidance.fmu", ["nz_cmd", "path_error"]),
+        "Autopilot": ("FixedWingAutopilot.fmu", ["elevator_cmd", "throttle_cmd"])}, step=step, stop=stop)
 
 
 def test_a_path_of_our_own_from_a_file_is_flown_with_no_change_of_code():
