@@ -3,7 +3,6 @@ the runner flies it as the paper reports, and libcosim (libcosimpy) gives the ru
 
 import math
 
-import numpy as np
 import pytest
 from conftest import assert_libcosim_matches, dist
 
