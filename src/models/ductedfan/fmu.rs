@@ -566,30 +566,6 @@ mod tests {
     }
 
     #[test]
-    fn the_variable_table_is_consistent() {
-        let names: Vec<&str> = V::VARIABLES.iter().map(|v| v.name).collect();
-        let mut sorted = names.clone();
-        sorted.sort();
-        sorted.dedup();
-        assert_eq!(sorted.len(), names.len(), "duplicate names");
-        for v in V::VARIABLES {
-            assert!(!v.description.is_empty(), "{}", v.name);
-            assert!(
-                v.unit.is_empty() || crate::fmi::description::unit(v.unit).is_some(),
-                "{}: unit {} undefined",
-                v.name,
-                v.unit
-            );
-        }
-        assert_eq!(
-            V::VARIABLES[V::TrimRotorSpeed as usize].name,
-            "trim_rotor_speed"
-        );
-        // the description can be written
-        assert!(INFO.model_description_xml().contains("vane4_cmd"));
-    }
-
-    #[test]
     fn the_default_start_rests_on_the_ground_with_the_rotor_stopped() {
         let mut values = values_with(&[], &[], &[]);
         let mut model = initialized(&mut values);

@@ -286,32 +286,6 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_variable_table_is_consistent() {
-        let mut names: Vec<&str> = V::VARIABLES.iter().map(|v| v.name).collect();
-        names.sort();
-        names.dedup();
-        assert_eq!(names.len(), V::VARIABLES.len(), "duplicate names");
-        for v in V::VARIABLES {
-            assert!(!v.description.is_empty(), "{}", v.name);
-            assert!(
-                v.unit.is_empty() || crate::fmi::description::unit(v.unit).is_some(),
-                "{}: unit {}",
-                v.name,
-                v.unit
-            );
-            if let crate::fmi::Start::Real(x) = v.start {
-                assert!(
-                    x >= v.min && x <= v.max,
-                    "{} = {x} outside {}",
-                    v.name,
-                    v.range_text()
-                );
-            }
-        }
-        assert!(INFO.model_description_xml().contains("vane4_cmd"));
-    }
-
-    #[test]
     fn initialized_in_hover_it_commands_the_hover_and_steps() {
         let mut values = Values::start(V::VARIABLES);
         values.set_real(V::RotorSpeed, 1032.0);

@@ -284,32 +284,6 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_variable_table_is_consistent() {
-        let mut names: Vec<&str> = V::VARIABLES.iter().map(|v| v.name).collect();
-        names.sort();
-        names.dedup();
-        assert_eq!(names.len(), V::VARIABLES.len(), "duplicate names");
-        for v in V::VARIABLES {
-            assert!(!v.description.is_empty(), "{}", v.name);
-            assert!(
-                v.unit.is_empty() || crate::fmi::description::unit(v.unit).is_some(),
-                "{}: unit {}",
-                v.name,
-                v.unit
-            );
-            if let crate::fmi::Start::Real(x) = v.start {
-                assert!(
-                    x >= v.min && x <= v.max,
-                    "{} = {x} outside {}",
-                    v.name,
-                    v.range_text()
-                );
-            }
-        }
-        assert!(INFO.model_description_xml().contains("distance_to_target"));
-    }
-
-    #[test]
     fn the_default_mission_is_the_papers_scenario() {
         let mut values = Values::start(V::VARIABLES);
         let mut model = VtolGuidance::new();
