@@ -13,7 +13,6 @@ use std::any::Any;
 use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use super::description::fnv1a64;
 use super::ffi::*;
 use super::instance::{allowed, Instance, Refused, Snapshot};
 use super::log::{Log, Severity};
@@ -40,10 +39,10 @@ struct StateHandle<M: Model> {
 /// Tags that tell our pointers from foreign or mixed-up ones (another model's instance or
 /// another build's, an instance passed as a state): hashes of the model's GUID.
 fn instance_tag<M: Model>() -> u64 {
-    fnv1a64(M::info().guid().as_bytes(), 0x1157_a9ce_0000_0001)
+    M::info().tag()
 }
 fn state_tag<M: Model>() -> u64 {
-    fnv1a64(M::info().guid().as_bytes(), 0x57a7_e000_0000_0002)
+    M::info().tag() ^ 0x57a7_e000_0000_0002
 }
 
 unsafe fn handle<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Handle<M>> {

@@ -364,8 +364,15 @@ pub struct ModelInfo {
     pub start_time: f64,
     pub stop_time: f64,
     pub step_size: f64,
-    /// The GUID, computed once from the description (it is needed on every state handle).
-    pub guid_cache: std::sync::OnceLock<String>,
+    /// The GUID and its hash, computed once from the description (the hash tags every
+    /// instance and state pointer, checked on every call).
+    pub guid_cache: std::sync::OnceLock<Identity>,
+}
+
+/// A model's identity: its GUID and a hash of it.
+pub struct Identity {
+    pub guid: String,
+    pub tag: u64,
 }
 
 impl ModelInfo {
@@ -377,8 +384,21 @@ impl ModelInfo {
     }
 
     /// The GUID: a hash of the description itself, so a changed interface gets a new one.
+    fn identity(&self) -> &Identity {
+        self.guid_cache.get_or_init(|| {
+            let guid = guid_of(&self.xml_with_guid(""));
+            let tag = fnv1a64(guid.as_bytes(), 0x1157_a9ce_0000_0001);
+            Identity { guid, tag }
+        })
+    }
+
     pub fn guid(&self) -> &str {
-        self.guid_cache.get_or_init(|| guid_of(&self.xml_with_guid("")))
+        &self.identity().guid
+    }
+
+    /// A hash of the GUID: tells this model's pointers from any other's.
+    pub fn tag(&self) -> u64 {
+        self.identity().tag
     }
 
     pub fn model_description_xml(&self) -> String {
