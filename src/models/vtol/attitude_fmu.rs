@@ -199,16 +199,8 @@ impl VtolAttitude {
         let u = inputs(values)?;
         let mut state = self.state;
         let outputs = outputs(&step(&mut state, &u, &gains, dt));
-        if let Some((v, _)) = outputs.iter().find(|(_, x)| !x.is_finite()) {
-            return Err(format!(
-                "the output {} is not finite (inputs or parameters out of any flight's range)",
-                V::VARIABLES[*v as usize].name
-            ));
-        }
+        values.set_finite_reals(V::VARIABLES, &outputs)?;
         self.state = state;
-        for (vr, value) in outputs {
-            values.set_real(vr, value);
-        }
         Ok(())
     }
 }

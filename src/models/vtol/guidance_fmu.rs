@@ -169,16 +169,8 @@ impl VtolGuidance {
         let mut state = self.state;
         let commands = step(&mut state, &self.mission, &u, &gains, time, dt);
         let outputs = outputs(&state, &u, &commands);
-        if let Some((v, _)) = outputs.iter().find(|(_, x)| !x.is_finite()) {
-            return Err(format!(
-                "the output {} is not finite (inputs or parameters out of any flight's range)",
-                V::VARIABLES[*v as usize].name
-            ));
-        }
+        values.set_finite_reals(V::VARIABLES, &outputs)?;
         self.state = state;
-        for (vr, value) in outputs {
-            values.set_real(vr, value);
-        }
         Ok(())
     }
 }
