@@ -81,32 +81,10 @@ fn a_restored_state_continues_identically_in_memory_and_serialized() {
     record(&mut fan, &fmu, 25, 0.01);
     elevator(&fan, -1f64.to_radians());
     record(&mut fan, &fmu, 10, 0.01);
-    let saved = fan.get_state();
-    let time = fan.time;
-    let first = record(&mut fan, &fmu, 200, 0.01);
+    let first = common::assert_state_restores(&fmu, &mut fan, |f| record(f, &fmu, 200, 0.01));
     let theta = first.last().unwrap()[4];
     assert!(theta.abs() > 1e-3 && theta.abs() < 0.5, "theta {theta}");
-    assert!(
-        first.last().unwrap()[1] > 0.1,
-        "the wind did not carry it east"
-    );
-
-    assert_eq!(fan.set_state(saved), fmi2OK);
-    fan.time = time;
-    assert_eq!(record(&mut fan, &fmu, 200, 0.01), first, "fmi2SetFMUstate");
-
-    let bytes = fan.serialize(saved);
-    let mut other = fmu.instantiate("other");
-    let restored = other.deserialize(&bytes).expect("deserialize");
-    assert_eq!(other.set_state(restored), fmi2OK);
-    other.time = time;
-    assert_eq!(
-        record(&mut other, &fmu, 200, 0.01),
-        first,
-        "serialized state"
-    );
-    other.free_state(restored);
-    fan.free_state(saved);
+    assert!(first.last().unwrap()[1] > 0.1, "the wind did not carry it east");
 }
 
 #[test]

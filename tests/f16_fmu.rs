@@ -118,27 +118,7 @@ fn a_restored_state_continues_identically_in_memory_and_serialized() {
         fmi2OK
     );
     record(&mut f16, &fmu, 100, 0.01);
-    let saved = f16.get_state();
-    let time = f16.time;
-    let first = record(&mut f16, &fmu, 300, 0.01);
-
-    assert_eq!(f16.set_state(saved), fmi2OK);
-    f16.time = time;
-    assert_eq!(record(&mut f16, &fmu, 300, 0.01), first, "fmi2SetFMUstate");
-
-    // Serialized, and restored into a fresh instance of its own.
-    let bytes = f16.serialize(saved);
-    let mut other = fmu.instantiate("other");
-    let restored = other.deserialize(&bytes).expect("deserialize");
-    assert_eq!(other.set_state(restored), fmi2OK);
-    other.time = time;
-    assert_eq!(
-        record(&mut other, &fmu, 300, 0.01),
-        first,
-        "serialized state"
-    );
-    other.free_state(restored);
-    f16.free_state(saved);
+    common::assert_state_restores(&fmu, &mut f16, |f| record(f, &fmu, 300, 0.01));
 }
 
 #[test]

@@ -366,16 +366,27 @@ pub struct ModelInfo {
     pub step_size: f64,
     /// The GUID and its hash, computed once from the description (the hash tags every
     /// instance and state pointer, checked on every call).
-    pub guid_cache: std::sync::OnceLock<Identity>,
+    identity: std::sync::OnceLock<Identity>,
 }
 
 /// A model's identity: its GUID and a hash of it.
-pub struct Identity {
-    pub guid: String,
-    pub tag: u64,
+struct Identity {
+    guid: String,
+    tag: u64,
 }
 
 impl ModelInfo {
+    /// A model's description: its identifier, what it is, its variables and its default
+    /// experiment (start, stop, communication step).
+    pub const fn new(
+        identifier: &'static str,
+        description: &'static str,
+        variables: &'static [Variable],
+        (start_time, stop_time, step_size): (f64, f64, f64),
+    ) -> Self {
+        ModelInfo { identifier, description, variables, start_time, stop_time, step_size, identity: std::sync::OnceLock::new() }
+    }
+
     pub fn variable(&self, name: &str) -> Option<(usize, &'static Variable)> {
         self.variables
             .iter()
@@ -385,7 +396,7 @@ impl ModelInfo {
 
     /// The GUID: a hash of the description itself, so a changed interface gets a new one.
     fn identity(&self) -> &Identity {
-        self.guid_cache.get_or_init(|| {
+        self.identity.get_or_init(|| {
             let guid = guid_of(&self.xml_with_guid(""));
             let tag = fnv1a64(guid.as_bytes(), 0x1157_a9ce_0000_0001);
             Identity { guid, tag }

@@ -100,6 +100,33 @@ pub struct Fmu {
     cancel_step: Status0,
 }
 
+/// Saves the state of `instance`, flies on with `fly`, and checks that the same flight
+/// follows from the state restored in memory and from it serialized into a fresh instance.
+/// Returns that flight.
+pub fn assert_state_restores<T: PartialEq + std::fmt::Debug>(
+    fmu: &Fmu,
+    instance: &mut Instance,
+    mut fly: impl FnMut(&mut Instance) -> T,
+) -> T {
+    let saved = instance.get_state();
+    let time = instance.time;
+    let first = fly(instance);
+
+    assert_eq!(instance.set_state(saved), fmi2OK);
+    instance.time = time;
+    assert_eq!(fly(instance), first, "fmi2SetFMUstate");
+
+    let bytes = instance.serialize(saved);
+    let mut other = fmu.instantiate("other");
+    let restored = other.deserialize(&bytes).expect("deserialize");
+    assert_eq!(other.set_state(restored), fmi2OK);
+    other.time = time;
+    assert_eq!(fly(&mut other), first, "serialized state, in another instance");
+    other.free_state(restored);
+    instance.free_state(saved);
+    first
+}
+
 pub fn dist_fmu(identifier: &str) -> PathBuf {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("dist")

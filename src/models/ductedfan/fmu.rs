@@ -128,15 +128,12 @@ model_variables! {
     }
 }
 
-pub static INFO: ModelInfo = ModelInfo {
-    identifier: "DuctedFan",
-    description: "Ducted-fan VTOL plant of Yoshitani et al. (propeller at the top, fixed anti-torque vanes, four control vanes): vane lift and drag, body drag ~ V^1.3, momentum drag, rotor gyroscopics, motor and servo dynamics, ground contact, hover trim at initialization",
-    variables: V::VARIABLES,
-    start_time: 0.0,
-    stop_time: 15.0,
-    step_size: 0.01,
-    guid_cache: std::sync::OnceLock::new(),
-};
+pub static INFO: ModelInfo = ModelInfo::new(
+    "DuctedFan",
+    "Ducted-fan VTOL plant of Yoshitani et al. (propeller at the top, fixed anti-torque vanes, four control vanes): vane lift and drag, body drag ~ V^1.3, momentum drag, rotor gyroscopics, motor and servo dynamics, ground contact, hover trim at initialization",
+    V::VARIABLES,
+    (0.0, 15.0, 0.01),
+);
 
 /// The integrated state with the attitude as a raw quaternion that RK4 may take slightly off
 /// the unit sphere within a step.

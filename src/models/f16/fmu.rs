@@ -101,15 +101,12 @@ model_variables! {
     }
 }
 
-pub static INFO: ModelInfo = ModelInfo {
-    identifier: "F16",
-    description: "Stevens & Lewis F-16 6-DOF nonlinear plant (NASA TP-1538 data) with servos, engine power lag, standard atmosphere, wind input and trim at initialization",
-    variables: V::VARIABLES,
-    start_time: 0.0,
-    stop_time: 60.0,
-    step_size: 0.01,
-    guid_cache: std::sync::OnceLock::new(),
-};
+pub static INFO: ModelInfo = ModelInfo::new(
+    "F16",
+    "Stevens & Lewis F-16 6-DOF nonlinear plant (NASA TP-1538 data) with servos, engine power lag, standard atmosphere, wind input and trim at initialization",
+    V::VARIABLES,
+    (0.0, 60.0, 0.01),
+);
 
 /// The integrated state: airframe, surface deflections, and the attitude as a raw
 /// quaternion that RK4 may take slightly off the unit sphere within a step.

@@ -44,15 +44,12 @@ model_variables! {
     }
 }
 
-pub static INFO: ModelInfo = ModelInfo {
-    identifier: "FixedWingAutopilot",
-    description: "Fixed-wing attitude and velocity autopilot (PID): load factor with pitch damper, bank through a roll-rate loop, sideslip to zero with a washed-out yaw damper, airspeed PI with trim feed-forward",
-    variables: V::VARIABLES,
-    start_time: 0.0,
-    stop_time: 60.0,
-    step_size: 0.01,
-    guid_cache: std::sync::OnceLock::new(),
-};
+pub static INFO: ModelInfo = ModelInfo::new(
+    "FixedWingAutopilot",
+    "Fixed-wing attitude and velocity autopilot (PID): load factor with pitch damper, bank through a roll-rate loop, sideslip to zero with a washed-out yaw damper, airspeed PI with trim feed-forward",
+    V::VARIABLES,
+    (0.0, 60.0, 0.01),
+);
 
 #[derive(Clone, Debug, Default)]
 pub struct FixedWingAutopilot {

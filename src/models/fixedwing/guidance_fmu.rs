@@ -54,15 +54,12 @@ model_variables! {
     }
 }
 
-pub static INFO: ModelInfo = ModelInfo {
-    identifier: "FixedWingGuidance",
-    description: "Fixed-wing flight-path guidance by required acceleration (L1 look-ahead plus path curvature): load factor, bank error and airspeed commands",
-    variables: V::VARIABLES,
-    start_time: 0.0,
-    stop_time: 60.0,
-    step_size: 0.01,
-    guid_cache: std::sync::OnceLock::new(),
-};
+pub static INFO: ModelInfo = ModelInfo::new(
+    "FixedWingGuidance",
+    "Fixed-wing flight-path guidance by required acceleration (L1 look-ahead plus path curvature): load factor, bank error and airspeed commands",
+    V::VARIABLES,
+    (0.0, 60.0, 0.01),
+);
 
 #[derive(Clone, Debug)]
 pub struct FixedWingGuidance {

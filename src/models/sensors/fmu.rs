@@ -87,15 +87,12 @@ pub const fn vr(kind: Kind, channel: Channel) -> u32 {
     GLOBALS + kind as u32 * CHANNELS as u32 + channel as u32
 }
 
-pub static INFO: ModelInfo = ModelInfo {
-    identifier: "Sensors",
-    description: "Sensor dynamics for the signals flight controllers use: first-order lag, sample-and-hold, bias and seeded white noise per channel",
-    variables: VARIABLES,
-    start_time: 0.0,
-    stop_time: 60.0,
-    step_size: 0.01,
-    guid_cache: std::sync::OnceLock::new(),
-};
+pub static INFO: ModelInfo = ModelInfo::new(
+    "Sensors",
+    "Sensor dynamics for the signals flight controllers use: first-order lag, sample-and-hold, bias and seeded white noise per channel",
+    VARIABLES,
+    (0.0, 60.0, 0.01),
+);
 
 /// A sample instant this little (in sample periods) after a communication point counts as
 /// reached at it, so that rounding in `t0 + k·h` does not move a sample by a whole step.

@@ -78,15 +78,12 @@ model_variables! {
     }
 }
 
-pub static INFO: ModelInfo = ModelInfo {
-    identifier: "VtolAttitude",
-    description: "Ducted-fan VTOL attitude and altitude controller (PID): angle errors through body-rate loops to elevator, aileron and rudder equivalents, mixed into four vane commands (eqs. 23-24, pitch and roll first); altitude through climb rate to the rotor speed around hover",
-    variables: V::VARIABLES,
-    start_time: 0.0,
-    stop_time: 15.0,
-    step_size: 0.01,
-    guid_cache: std::sync::OnceLock::new(),
-};
+pub static INFO: ModelInfo = ModelInfo::new(
+    "VtolAttitude",
+    "Ducted-fan VTOL attitude and altitude controller (PID): angle errors through body-rate loops to elevator, aileron and rudder equivalents, mixed into four vane commands (eqs. 23-24, pitch and roll first); altitude through climb rate to the rotor speed around hover",
+    V::VARIABLES,
+    (0.0, 15.0, 0.01),
+);
 
 #[derive(Clone, Debug, Default)]
 pub struct VtolAttitude {

@@ -67,15 +67,12 @@ model_variables! {
     }
 }
 
-pub static INFO: ModelInfo = ModelInfo {
-    identifier: "VtolGuidance",
-    description: "Ducted-fan VTOL flight-path and velocity controller: flies a mission (takeoff, waypoints at a speed, hover, yaw, land, open attitude schedules) known beforehand, commanding pitch, roll, yaw and altitude",
-    variables: V::VARIABLES,
-    start_time: 0.0,
-    stop_time: 15.0,
-    step_size: 0.01,
-    guid_cache: std::sync::OnceLock::new(),
-};
+pub static INFO: ModelInfo = ModelInfo::new(
+    "VtolGuidance",
+    "Ducted-fan VTOL flight-path and velocity controller: flies a mission (takeoff, waypoints at a speed, hover, yaw, land, open attitude schedules) known beforehand, commanding pitch, roll, yaw and altitude",
+    V::VARIABLES,
+    (0.0, 15.0, 0.01),
+);
 
 #[derive(Clone, Debug, Default)]
 pub struct VtolGuidance {

@@ -30,15 +30,12 @@ model_variables! {
     }
 }
 
-pub static INFO: ModelInfo = ModelInfo {
-    identifier: "Wind",
-    description: "Wind for the plants' wind inputs (NED velocity of the air mass): a constant mean wind, a step wind and a 1-cosine gust",
-    variables: V::VARIABLES,
-    start_time: 0.0,
-    stop_time: 60.0,
-    step_size: 0.01,
-    guid_cache: std::sync::OnceLock::new(),
-};
+pub static INFO: ModelInfo = ModelInfo::new(
+    "Wind",
+    "Wind for the plants' wind inputs (NED velocity of the air mass): a constant mean wind, a step wind and a 1-cosine gust",
+    V::VARIABLES,
+    (0.0, 60.0, 0.01),
+);
 
 fn field(values: &Values) -> WindField {
     WindField {
