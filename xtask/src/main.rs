@@ -8,9 +8,12 @@
 //!   Rust importer) and the Python tests (fmpy validate and simulate, libcosimpy).
 //! - `bench`: the benchmarks, printing time per RK4 step and per fmi2DoStep.
 //! - `run SYSTEM.ssp [options]`: the co-simulation runner (`python -m flightfmu.runner`).
+//! - `descriptions`, `references`: rewrite the checked-in `modelDescription/<id>.xml` and
+//!   `modelDescription/<id>_ref.csv` from the build (see `reference.rs`).
 
 mod package;
 mod python;
+mod reference;
 mod ssp;
 
 use std::path::{Path, PathBuf};
@@ -27,8 +30,10 @@ fn main() -> ExitCode {
             .current_dir(&root)
             .args(["bench", "--bench", "f16"])),
         Some("run") => simulate(&root, &args[1..]),
+        Some("descriptions") => reference::descriptions(&root),
+        Some("references") => reference::results(&root),
         _ => {
-            eprintln!("usage: cargo xtask <dist | demo | test | bench | run SYSTEM.ssp [runner options]>");
+            eprintln!("usage: cargo xtask <dist | demo | test | bench | run SYSTEM.ssp [runner options] | descriptions | references>");
             return ExitCode::from(2);
         }
     };

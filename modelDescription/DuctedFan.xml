@@ -1,0 +1,403 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="DuctedFan" guid="{4e06a213-650f-8d39-661b-62fdb017c176}" description="Ducted-fan VTOL plant of Yoshitani et al. (propeller at the top, fixed anti-torque vanes, four control vanes): vane lift and drag, body drag ~ V^1.3, momentum drag, rotor gyroscopics, motor and servo dynamics, ground contact, hover trim at initialization" version="0.1.0" generationTool="flightfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="DuctedFan" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit rad="1" s="-1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="1/rad">
+      <BaseUnit rad="-1"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m2">
+      <BaseUnit kg="1" m="-1" s="-1"/>
+    </Unit>
+    <Unit name="N.s2/rad2">
+      <BaseUnit kg="1" m="1" rad="-2"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Initialization, trim results, resets"/>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi2Discard"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error: wrong calls, bad values, failed steps"/>
+    <Category name="logStatusFatal" description="Messages with status fmi2Fatal: internal errors"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="15" stepSize="0.01"/>
+  <ModelVariables>
+    <ScalarVariable name="air_density" valueReference="0" description="rho: air density (constant)" causality="parameter" variability="fixed">
+      <Real unit="kg/m3" min="0.000001" start="1.225"/>
+    </ScalarVariable>
+    <ScalarVariable name="gravity" valueReference="1" description="g: gravity" causality="parameter" variability="fixed">
+      <Real unit="m/s2" min="0" start="9.80665"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass" valueReference="2" description="m: mass" causality="parameter" variability="fixed">
+      <Real unit="kg" min="0.001" start="2.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="inertia_x" valueReference="3" description="I_x: roll moment of inertia about the c.g." causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="0.000000001" start="0.0309"/>
+    </ScalarVariable>
+    <ScalarVariable name="inertia_y" valueReference="4" description="I_y: pitch moment of inertia about the c.g." causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="0.000000001" start="0.0309"/>
+    </ScalarVariable>
+    <ScalarVariable name="inertia_z" valueReference="5" description="I_z: yaw moment of inertia about the c.g., the rotor's included" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="0.000000001" start="0.0185"/>
+    </ScalarVariable>
+    <ScalarVariable name="thrust_coefficient" valueReference="6" description="k_T: thrust Th = k_T omega_th^2" causality="parameter" variability="fixed">
+      <Real unit="N.s2/rad2" min="0.000000000001" start="0.000023"/>
+    </ScalarVariable>
+    <ScalarVariable name="duct_area" valueReference="7" description="S_d: duct (fan disk) area" causality="parameter" variability="fixed">
+      <Real unit="m2" min="0.000001" start="0.06158"/>
+    </ScalarVariable>
+    <ScalarVariable name="duct_exit_area_ratio" valueReference="8" description="sigma: exit-to-fan area ratio; duct velocity v_ad = k_v omega_th with k_v = sqrt(k_T/(rho sigma S_d))" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.001" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_inertia" valueReference="9" description="I_th: rotor (propeller and motor bell) inertia about its axis" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="0" start="0.00012"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_speed_max" valueReference="10" description="Largest rotor speed; rotor_speed_cmd is saturated to 0..rotor_speed_max" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" min="0" start="1400"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor_time_constant" valueReference="11" description="Time constant of the first-order rotor speed response" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.0001" start="0.035"/>
+    </ScalarVariable>
+    <ScalarVariable name="inlet_z" valueReference="12" description="z_m: z of the duct inlet, where the momentum drag acts (negative: above the c.g.)" causality="parameter" variability="fixed">
+      <Real unit="m" start="-0.0662"/>
+    </ScalarVariable>
+    <ScalarVariable name="vane_z" valueReference="13" description="z_v: z of the control vanes' centre of pressure (positive: below the c.g.)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.179"/>
+    </ScalarVariable>
+    <ScalarVariable name="vane_arm" valueReference="14" description="d_v: distance of each control vane's centre of pressure from the duct axis" causality="parameter" variability="fixed">
+      <Real unit="m" min="0" start="0.087"/>
+    </ScalarVariable>
+    <ScalarVariable name="drag_z" valueReference="15" description="z_d: z where the side body drag F_dx, F_dy acts" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0242"/>
+    </ScalarVariable>
+    <ScalarVariable name="vane_area" valueReference="16" description="S_v: area of one control vane" causality="parameter" variability="fixed">
+      <Real unit="m2" min="0" start="0.007"/>
+    </ScalarVariable>
+    <ScalarVariable name="vane_lift_slope" valueReference="17" description="c_Lvdelta: vane lift F_Lvi = 0.5 rho c_Lvdelta delta_i v_ad^2 S_v" causality="parameter" variability="fixed">
+      <Real unit="1/rad" min="0" start="2.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="vane_drag_slope" valueReference="18" description="c_dvdelta: vane drag F_dvi = 0.5 rho (c_dv0 + c_dvdelta |delta_i|) v_ad^2 S_v" causality="parameter" variability="fixed">
+      <Real unit="1/rad" min="0" start="0.52"/>
+    </ScalarVariable>
+    <ScalarVariable name="vane_profile_drag" valueReference="19" description="c_dv0: zero-deflection drag coefficient of a vane (not in the paper's formula; params.json estimates 0.02)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vane_limit" valueReference="20" description="Control-vane deflection limit, +-; commands beyond it are saturated" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.5707963267948966" start="0.4363"/>
+    </ScalarVariable>
+    <ScalarVariable name="vane_rate_limit" valueReference="21" description="Control-vane rate limit, +-" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" min="0.000001" start="6.11"/>
+    </ScalarVariable>
+    <ScalarVariable name="vane_time_constant" valueReference="22" description="Time constant of the first-order vane servos" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.0001" start="0.03"/>
+    </ScalarVariable>
+    <ScalarVariable name="drag_area_x" valueReference="23" description="S_x: body area projected on the yz plane" causality="parameter" variability="fixed">
+      <Real unit="m2" min="0" start="0.075"/>
+    </ScalarVariable>
+    <ScalarVariable name="drag_area_y" valueReference="24" description="S_y: body area projected on the zx plane" causality="parameter" variability="fixed">
+      <Real unit="m2" min="0" start="0.075"/>
+    </ScalarVariable>
+    <ScalarVariable name="drag_area_z" valueReference="25" description="S_z: body area projected on the xy plane" causality="parameter" variability="fixed">
+      <Real unit="m2" min="0" start="0.0707"/>
+    </ScalarVariable>
+    <ScalarVariable name="drag_coefficient_x" valueReference="26" description="c_dx: body drag F_dx = -rho c_dx sign(U) |U|^1.3 S_x, U air-relative [m^0.7 s^-0.7]" causality="parameter" variability="fixed">
+      <Real min="0" start="1.54"/>
+    </ScalarVariable>
+    <ScalarVariable name="drag_coefficient_y" valueReference="27" description="c_dy: body drag F_dy = -rho c_dy sign(V) |V|^1.3 S_y [m^0.7 s^-0.7]" causality="parameter" variability="fixed">
+      <Real min="0" start="1.54"/>
+    </ScalarVariable>
+    <ScalarVariable name="drag_coefficient_z" valueReference="28" description="c_dz: body drag F_dz = -rho c_dz sign(W) |W|^1.3 S_z [m^0.7 s^-0.7]" causality="parameter" variability="fixed">
+      <Real min="0" start="0.771"/>
+    </ScalarVariable>
+    <ScalarVariable name="ground" valueReference="29" description="true: ground contact at the four leg tips; false: no ground" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="ground_height" valueReference="30" description="Altitude of the ground surface (positive up)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ground_stiffness" valueReference="31" description="Normal stiffness of each leg" causality="parameter" variability="fixed">
+      <Real unit="N/m" min="0" start="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="ground_damping" valueReference="32" description="Normal damping of each leg per metre of its depth d: normal force d (ground_stiffness + ground_damping d_dot), never pulling" causality="parameter" variability="fixed">
+      <Real unit="N.s/m2" min="0" start="5000"/>
+    </ScalarVariable>
+    <ScalarVariable name="ground_friction" valueReference="33" description="Coulomb friction coefficient of the leg tips (regularized: mu N v/sqrt(v^2 + v_s^2))" causality="parameter" variability="fixed">
+      <Real unit="1" min="0" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="ground_slip_velocity" valueReference="34" description="v_s: slip speed of the friction regularization (below it friction is viscous)" causality="parameter" variability="fixed">
+      <Real unit="m/s" displayUnit="km/h" min="0.000001" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg_radius" valueReference="35" description="Radius of the four leg tips from the duct axis (at 45, 135, 225, 315 deg azimuth)" causality="parameter" variability="fixed">
+      <Real unit="m" min="0" start="0.16"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg_depth" valueReference="36" description="Distance of the leg tips below the c.g." causality="parameter" variability="fixed">
+      <Real unit="m" min="0" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="trim_mode" valueReference="37" description="Initialization: 0 start from the _0 state; 1 hover (level, at rest over the ground, rotor at the hover speed) at pos_n_0, pos_e_0, h_0, psi_0, or at rest on the legs if they reach the ground there" causality="parameter" variability="fixed">
+      <Integer min="0" max="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="pos_n_0" valueReference="38" description="Initial position north" causality="parameter" variability="fixed">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pos_e_0" valueReference="39" description="Initial position east" causality="parameter" variability="fixed">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="h_0" valueReference="40" description="Initial altitude of the c.g. (positive up); with trim_mode 1 and the legs at or below the ground, the rest height on the legs is used instead" causality="parameter" variability="fixed">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi_0" valueReference="41" description="Initial roll angle (trim_mode 0)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_0" valueReference="42" description="Initial pitch angle (trim_mode 0)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi_0" valueReference="43" description="Initial heading (kept by trim_mode 1)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="u_0" valueReference="44" description="Initial body-x velocity relative to the air (trim_mode 0)" causality="parameter" variability="fixed">
+      <Real unit="m/s" displayUnit="km/h" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_0" valueReference="45" description="Initial body-y velocity relative to the air (trim_mode 0)" causality="parameter" variability="fixed">
+      <Real unit="m/s" displayUnit="km/h" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_0" valueReference="46" description="Initial body-z velocity relative to the air (trim_mode 0)" causality="parameter" variability="fixed">
+      <Real unit="m/s" displayUnit="km/h" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_0" valueReference="47" description="Initial roll rate (trim_mode 0)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_0" valueReference="48" description="Initial pitch rate (trim_mode 0)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="r_0" valueReference="49" description="Initial yaw rate (trim_mode 0)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_speed_0" valueReference="50" description="Initial rotor speed (trim_mode 0, and trim_mode 1 on the ground); at most rotor_speed_max" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver_step" valueReference="51" description="Largest internal RK4 step; each communication step is split into equal steps no longer than this (the ground contact needs about 1 ms)" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.00001" max="0.01" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="vane1_cmd" valueReference="52" description="Command of control vane 1 (at +y, lift +x), saturated by its servo" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vane2_cmd" valueReference="53" description="Command of control vane 2 (at +x, lift -y), saturated by its servo" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vane3_cmd" valueReference="54" description="Command of control vane 3 (at -y, lift -x), saturated by its servo" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vane4_cmd" valueReference="55" description="Command of control vane 4 (at -x, lift +y), saturated by its servo" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_speed_cmd" valueReference="56" description="Rotor speed command, saturated to 0..rotor_speed_max" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_n" valueReference="57" description="Velocity of the air mass over the ground, north (a wind from the north is negative)" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_e" valueReference="58" description="Velocity of the air mass over the ground, east" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_d" valueReference="59" description="Velocity of the air mass over the ground, down" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vt" valueReference="60" description="Airspeed (magnitude of the air-relative velocity)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="alpha" valueReference="61" description="Angle of attack atan2(w, u): 0 in edgewise flight, -90 deg climbing vertically, 0 at zero airspeed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="beta" valueReference="62" description="Sideslip angle atan2(v, sqrt(u^2 + w^2)); 0 at zero airspeed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi" valueReference="63" description="Roll angle (3-2-1 Euler)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta" valueReference="64" description="Pitch angle (3-2-1 Euler)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi" valueReference="65" description="Heading (3-2-1 Euler), in (-pi, pi]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="p" valueReference="66" description="Roll rate, body x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q" valueReference="67" description="Pitch rate, body y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="r" valueReference="68" description="Yaw rate, body z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pos_n" valueReference="69" description="Position north" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pos_e" valueReference="70" description="Position east" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="h" valueReference="71" description="Altitude of the c.g. (positive up)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="vel_n" valueReference="72" description="Ground velocity north" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="vel_e" valueReference="73" description="Ground velocity east" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="vel_d" valueReference="74" description="Ground velocity down" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="u" valueReference="75" description="Body-x velocity relative to the air" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="v" valueReference="76" description="Body-y velocity relative to the air" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="w" valueReference="77" description="Body-z velocity relative to the air" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="ax" valueReference="78" description="Specific force at the c.g., body x (accelerometer)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="ay" valueReference="79" description="Specific force at the c.g., body y (accelerometer)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="az" valueReference="80" description="Specific force at the c.g., body z (accelerometer; -g in hover and at rest)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="vane1" valueReference="81" description="Deflection of control vane 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="vane2" valueReference="82" description="Deflection of control vane 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="vane3" valueReference="83" description="Deflection of control vane 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="vane4" valueReference="84" description="Deflection of control vane 4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_speed" valueReference="85" description="Rotor speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="duct_velocity" valueReference="86" description="Air velocity in the duct, v_ad = k_v rotor_speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="thrust" valueReference="87" description="Rotor thrust k_T rotor_speed^2, along body -z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="ground_force" valueReference="88" description="Total normal force of the ground on the legs (0 in the air)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="trim_rotor_speed" valueReference="89" description="Hover rotor speed at the initial point (trim_mode 1, also when starting on the ground); with trim_mode 0 the rotor_speed_cmd start value" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

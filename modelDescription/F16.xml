@@ -1,0 +1,331 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="F16" guid="{9d9c175c-1671-920f-3191-a1399557a1d6}" description="Stevens &amp; Lewis F-16 6-DOF nonlinear plant (NASA TP-1538 data) with servos, engine power lag, standard atmosphere, wind input and trim at initialization" version="0.1.0" generationTool="flightfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="F16" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="%">
+      <BaseUnit factor="0.01"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit rad="1" s="-1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Initialization, trim results, resets"/>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi2Discard"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error: wrong calls, bad values, failed steps"/>
+    <Category name="logStatusFatal" description="Messages with status fmi2Fatal: internal errors"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="60" stepSize="0.01"/>
+  <ModelVariables>
+    <ScalarVariable name="xcg" valueReference="0" description="Centre-of-gravity position, fraction of the mean aerodynamic chord (the book's data: trims at 0.30, 0.35, 0.38)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.1" max="0.6" start="0.35"/>
+    </ScalarVariable>
+    <ScalarVariable name="trim_mode" valueReference="1" description="Initialization: 0 start from the _0 state; 1 wings-level steady flight at trim_gamma; 2 coordinated turn at trim_turn_rate; 3 pull-up at trim_pitch_rate" causality="parameter" variability="fixed">
+      <Integer min="0" max="3" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="trim_gamma" valueReference="2" description="Flight-path angle of the trim (modes 1-3)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="trim_turn_rate" valueReference="3" description="Turn rate (heading rate) of the coordinated-turn trim (mode 2)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="trim_pitch_rate" valueReference="4" description="Pitch rate of the pull-up trim (mode 3)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vt_0" valueReference="5" description="Initial true airspeed (kept by every trim mode)" causality="parameter" variability="fixed">
+      <Real unit="m/s" displayUnit="km/h" min="1" max="1000" start="153.0096"/>
+    </ScalarVariable>
+    <ScalarVariable name="alpha_0" valueReference="6" description="Initial angle of attack (trim_mode 0)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="beta_0" valueReference="7" description="Initial sideslip angle (trim_mode 0)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi_0" valueReference="8" description="Initial roll angle (trim_mode 0)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_0" valueReference="9" description="Initial pitch angle (trim_mode 0)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi_0" valueReference="10" description="Initial heading (kept by every trim mode)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_0" valueReference="11" description="Initial roll rate (trim_mode 0)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_0" valueReference="12" description="Initial pitch rate (trim_mode 0)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="r_0" valueReference="13" description="Initial yaw rate (trim_mode 0)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pos_n_0" valueReference="14" description="Initial position north" causality="parameter" variability="fixed">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pos_e_0" valueReference="15" description="Initial position east" causality="parameter" variability="fixed">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="h_0" valueReference="16" description="Initial altitude above sea level (positive up)" causality="parameter" variability="fixed">
+      <Real unit="m" min="-1000" max="43000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="power_0" valueReference="17" description="Initial engine power, percent (trim_mode 0)" causality="parameter" variability="fixed">
+      <Real unit="%" min="0" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuators" valueReference="18" description="true: first-order servos with position and rate limits; false: the commands are the deflections" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="elevator_bandwidth" valueReference="19" description="Elevator servo reciprocal time constant" causality="parameter" variability="fixed">
+      <Real unit="1/s" min="0.001" start="20.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="elevator_limit" valueReference="20" description="Elevator deflection limit, +-" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.5707963267948966" start="0.4363323129985824"/>
+    </ScalarVariable>
+    <ScalarVariable name="elevator_rate_limit" valueReference="21" description="Elevator rate limit, +-" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" min="0.000001" start="1.0471975511965976"/>
+    </ScalarVariable>
+    <ScalarVariable name="aileron_bandwidth" valueReference="22" description="Aileron servo reciprocal time constant" causality="parameter" variability="fixed">
+      <Real unit="1/s" min="0.001" start="20.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="aileron_limit" valueReference="23" description="Aileron deflection limit, +-" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.5707963267948966" start="0.3752457891787809"/>
+    </ScalarVariable>
+    <ScalarVariable name="aileron_rate_limit" valueReference="24" description="Aileron rate limit, +-" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" min="0.000001" start="1.3962634015954636"/>
+    </ScalarVariable>
+    <ScalarVariable name="rudder_bandwidth" valueReference="25" description="Rudder servo reciprocal time constant" causality="parameter" variability="fixed">
+      <Real unit="1/s" min="0.001" start="20.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rudder_limit" valueReference="26" description="Rudder deflection limit, +-" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.5707963267948966" start="0.5235987755982988"/>
+    </ScalarVariable>
+    <ScalarVariable name="rudder_rate_limit" valueReference="27" description="Rudder rate limit, +-" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" min="0.000001" start="2.0943951023931953"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver_step" valueReference="28" description="Largest internal RK4 step; each communication step is split into equal steps no longer than this" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.00001" max="0.05" start="0.005"/>
+    </ScalarVariable>
+    <ScalarVariable name="throttle_cmd" valueReference="29" description="Throttle command, 0..1 (saturated to 0..1)" causality="input" variability="continuous">
+      <Real unit="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="elevator_cmd" valueReference="30" description="Elevator command, + nose down (saturated by the servo)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="aileron_cmd" valueReference="31" description="Aileron command, + roll left (saturated by the servo)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rudder_cmd" valueReference="32" description="Rudder command, + yaw left (saturated by the servo)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_n" valueReference="33" description="Velocity of the air mass over the ground, north (a wind from the north is negative)" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_e" valueReference="34" description="Velocity of the air mass over the ground, east" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_d" valueReference="35" description="Velocity of the air mass over the ground, down" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vt" valueReference="36" description="True airspeed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="alpha" valueReference="37" description="Angle of attack" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="beta" valueReference="38" description="Sideslip angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="mach" valueReference="39" description="Mach number" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="qbar" valueReference="40" description="Dynamic pressure" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi" valueReference="41" description="Roll angle (3-2-1 Euler)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta" valueReference="42" description="Pitch angle (3-2-1 Euler)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi" valueReference="43" description="Heading (3-2-1 Euler), in (-pi, pi]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="p" valueReference="44" description="Roll rate, body x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q" valueReference="45" description="Pitch rate, body y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="r" valueReference="46" description="Yaw rate, body z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pos_n" valueReference="47" description="Position north" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pos_e" valueReference="48" description="Position east" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="h" valueReference="49" description="Altitude (positive up)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="vel_n" valueReference="50" description="Ground velocity north" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="vel_e" valueReference="51" description="Ground velocity east" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="vel_d" valueReference="52" description="Ground velocity down" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="u" valueReference="53" description="Body-x velocity relative to the air" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="v" valueReference="54" description="Body-y velocity relative to the air" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="w" valueReference="55" description="Body-z velocity relative to the air" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="ax" valueReference="56" description="Specific force at the c.g., body x (accelerometer)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="ay" valueReference="57" description="Specific force at the c.g., body y (accelerometer)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="az" valueReference="58" description="Specific force at the c.g., body z (accelerometer; -g in level flight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="nz" valueReference="59" description="Normal load factor -az/g (1 in level flight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="power" valueReference="60" description="Engine power, percent" causality="output" variability="continuous" initial="calculated">
+      <Real unit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="thrust" valueReference="61" description="Engine thrust along body x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="elevator" valueReference="62" description="Elevator deflection" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="aileron" valueReference="63" description="Aileron deflection" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="rudder" valueReference="64" description="Rudder deflection" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="trim_throttle" valueReference="65" description="Trim throttle (with trim_mode 0: the throttle_cmd start value); may exceed 1 where the trim needs more than full throttle" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="trim_elevator" valueReference="66" description="Trim elevator (with trim_mode 0: the elevator_cmd start value)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="trim_aileron" valueReference="67" description="Trim aileron (with trim_mode 0: the aileron_cmd start value)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="trim_rudder" valueReference="68" description="Trim rudder (with trim_mode 0: the rudder_cmd start value)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

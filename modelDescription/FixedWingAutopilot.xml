@@ -1,0 +1,149 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="FixedWingAutopilot" guid="{9e368c61-569c-7a99-46c2-a3bda2ba360e}" description="Fixed-wing attitude and velocity autopilot (PID): load factor with pitch damper, bank through a roll-rate loop, sideslip to zero with a washed-out yaw damper, airspeed PI with trim feed-forward" version="0.1.0" generationTool="flightfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="FixedWingAutopilot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit rad="1" s="-1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="1/m">
+      <BaseUnit m="-1"/>
+    </Unit>
+    <Unit name="s/m">
+      <BaseUnit s="1" m="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Initialization, trim results, resets"/>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi2Discard"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error: wrong calls, bad values, failed steps"/>
+    <Category name="logStatusFatal" description="Messages with status fmi2Fatal: internal errors"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="60" stepSize="0.01"/>
+  <ModelVariables>
+    <ScalarVariable name="nz_kp" valueReference="0" description="Elevator per g of load-factor error" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="0" max="10" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="nz_ki" valueReference="1" description="Elevator per g·s of integrated load-factor error" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" min="0" max="100" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch_damping" valueReference="2" description="Elevator per rad/s of pitch rate (pitch damper)" causality="parameter" variability="fixed">
+      <Real unit="s" min="0" max="10" start="0.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="bank_gain" valueReference="3" description="Roll-rate command per rad of bank error" causality="parameter" variability="fixed">
+      <Real unit="1/s" min="0" max="100" start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="roll_rate_limit" valueReference="4" description="Largest roll-rate command" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" min="0" max="20" start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="roll_rate_kp" valueReference="5" description="Aileron per rad/s of roll-rate error (roll damper)" causality="parameter" variability="fixed">
+      <Real unit="s" min="0" max="10" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="beta_kp" valueReference="6" description="Rudder per rad of sideslip" causality="parameter" variability="fixed">
+      <Real unit="1" min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="yaw_damping" valueReference="7" description="Rudder per rad/s of washed-out yaw rate (yaw damper)" causality="parameter" variability="fixed">
+      <Real unit="s" min="0" max="10" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="yaw_washout" valueReference="8" description="Time constant of the yaw-rate washout" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.001" max="1000" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_kp" valueReference="9" description="Throttle per m/s of airspeed error" causality="parameter" variability="fixed">
+      <Real unit="s/m" min="0" max="10" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_ki" valueReference="10" description="Throttle per m of integrated airspeed error" causality="parameter" variability="fixed">
+      <Real unit="1/m" min="0" max="10" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="elevator_limit" valueReference="11" description="Elevator command limit, +-" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.6" start="0.4363323129985824"/>
+    </ScalarVariable>
+    <ScalarVariable name="aileron_limit" valueReference="12" description="Aileron command limit, +-" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.6" start="0.3752457891787809"/>
+    </ScalarVariable>
+    <ScalarVariable name="rudder_limit" valueReference="13" description="Rudder command limit, +-" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.6" start="0.5235987755982988"/>
+    </ScalarVariable>
+    <ScalarVariable name="nz_cmd" valueReference="14" description="Load-factor command" causality="input" variability="continuous">
+      <Real unit="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="bank_error" valueReference="15" description="Roll still to make (+ right wing down)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vt_cmd" valueReference="16" description="Airspeed command" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="nz" valueReference="17" description="Normal load factor" causality="input" variability="continuous">
+      <Real unit="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="vt" valueReference="18" description="True airspeed" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="beta" valueReference="19" description="Sideslip angle" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p" valueReference="20" description="Roll rate" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q" valueReference="21" description="Pitch rate" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="r" valueReference="22" description="Yaw rate" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="trim_throttle" valueReference="23" description="Trim throttle (feed-forward; from the plant's trim output)" causality="input" variability="continuous">
+      <Real unit="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="trim_elevator" valueReference="24" description="Trim elevator (feed-forward; from the plant's trim output)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="throttle_cmd" valueReference="25" description="Throttle command, 0..1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="elevator_cmd" valueReference="26" description="Elevator command (+ nose down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="aileron_cmd" valueReference="27" description="Aileron command (+ roll left)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="rudder_cmd" valueReference="28" description="Rudder command (+ yaw left)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="roll_rate_cmd" valueReference="29" description="Roll-rate command of the bank loop" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,184 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="FixedWingGuidance" guid="{2e7a94d1-c643-1754-53d9-12038230aa99}" description="Fixed-wing flight-path guidance by required acceleration (L1 look-ahead plus path curvature): load factor, bank error and airspeed commands" version="0.1.0" generationTool="flightfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="FixedWingGuidance" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Initialization, trim results, resets"/>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi2Discard"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error: wrong calls, bad values, failed steps"/>
+    <Category name="logStatusFatal" description="Messages with status fmi2Fatal: internal errors"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="60" stepSize="0.01"/>
+  <ModelVariables>
+    <ScalarVariable name="path" valueReference="0" description="The desired path as text (start, line and arc items; see the documentation); the paper's path by default. Ignored when path_file is set" causality="parameter" variability="fixed">
+      <String start="# The paper's F-16 path: sea level, north, 156 m/s (512 ft/s)&#10;start 0 0 0 heading 0 gamma 0 speed 156&#10;line 122       # 400 ft level&#10;arc 518 heading 0 gamma 90    # quarter upward circle, 1700 ft&#10;line 244       # 800 ft vertical climb&#10;arc 518 heading 90 gamma 0    # quarter circle ending level, heading east&#10;line 3000      # level flight east&#10;"/>
+    </ScalarVariable>
+    <ScalarVariable name="path_file" valueReference="1" description="A file holding the path as text (absolute, or relative to the importer's working directory); empty: use path" causality="parameter" variability="fixed">
+      <String start=""/>
+    </ScalarVariable>
+    <ScalarVariable name="lookahead_time" valueReference="2" description="Look-ahead distance along the path, as time at the ground speed" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.05" max="60" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="lookahead_min" valueReference="3" description="Shortest look-ahead distance" causality="parameter" variability="fixed">
+      <Real unit="m" min="1" start="50"/>
+    </ScalarVariable>
+    <ScalarVariable name="l1_gain" valueReference="4" description="K of the required acceleration K V^2/L (2: L1 guidance)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0" max="20" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_gain" valueReference="5" description="Along-path acceleration per m/s of airspeed error" causality="parameter" variability="fixed">
+      <Real unit="1/s" min="0" max="20" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="nz_max" valueReference="6" description="Largest load-factor command" causality="parameter" variability="fixed">
+      <Real unit="1" min="0" max="50" start="9"/>
+    </ScalarVariable>
+    <ScalarVariable name="nz_min" valueReference="7" description="Smallest (most negative) load-factor command" causality="parameter" variability="fixed">
+      <Real unit="1" min="-50" max="0" start="-2"/>
+    </ScalarVariable>
+    <ScalarVariable name="push_limit" valueReference="8" description="Lift demands below this (in g) are met by pushing (negative g) rather than by rolling over" causality="parameter" variability="fixed">
+      <Real unit="1" min="0" max="50" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="bank_fade" valueReference="9" description="Lift (in g) below which the bank error fades out to zero" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.001" max="10" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="gravity" valueReference="10" description="Gravity used for the specific force" causality="parameter" variability="fixed">
+      <Real unit="m/s2" min="0" max="100" start="9.80665"/>
+    </ScalarVariable>
+    <ScalarVariable name="pos_n" valueReference="11" description="Position north" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pos_e" valueReference="12" description="Position east" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="h" valueReference="13" description="Altitude (positive up)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vel_n" valueReference="14" description="Ground velocity north" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vel_e" valueReference="15" description="Ground velocity east" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vel_d" valueReference="16" description="Ground velocity down" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vt" valueReference="17" description="True airspeed" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="alpha" valueReference="18" description="Angle of attack" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="beta" valueReference="19" description="Sideslip angle" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi" valueReference="20" description="Roll angle" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta" valueReference="21" description="Pitch angle" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi" valueReference="22" description="Heading" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="nz_cmd" valueReference="23" description="Load factor the wings must make" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="bank_error" valueReference="24" description="Roll from the present attitude that points the lift where the required specific force is (+ right wing down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="vt_cmd" valueReference="25" description="Airspeed command: the path's speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="path_error" valueReference="26" description="Distance from the aircraft to the nearest point of the path" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="path_s" valueReference="27" description="Distance along the path of the nearest point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="path_n" valueReference="28" description="Nearest point of the path, north" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="path_e" valueReference="29" description="Nearest point of the path, east" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="path_h" valueReference="30" description="Nearest point of the path, altitude" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="lookahead_n" valueReference="31" description="Look-ahead point, north" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="lookahead_e" valueReference="32" description="Look-ahead point, east" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="lookahead_h" valueReference="33" description="Look-ahead point, altitude" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="accel_n" valueReference="34" description="Required acceleration, north" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="accel_e" valueReference="35" description="Required acceleration, east" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="accel_d" valueReference="36" description="Required acceleration, down" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

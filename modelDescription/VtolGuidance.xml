@@ -1,0 +1,216 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="VtolGuidance" guid="{0bfd739a-9572-98e0-686b-e6530f724f6d}" description="Ducted-fan VTOL flight-path and velocity controller: flies a mission (takeoff, waypoints at a speed, hover, yaw, land, open attitude schedules) known beforehand, commanding pitch, roll, yaw and altitude" version="0.1.0" generationTool="flightfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="VtolGuidance" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit rad="1" s="-1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Initialization, trim results, resets"/>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi2Discard"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error: wrong calls, bad values, failed steps"/>
+    <Category name="logStatusFatal" description="Messages with status fmi2Fatal: internal errors"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="15" stepSize="0.01"/>
+  <ModelVariables>
+    <ScalarVariable name="mission" valueReference="0" description="The mission as text (takeoff, goto, hover, yaw, land, attitude and speed items; see the documentation); the paper's attitude scenario by default. Ignored when mission_file is set" causality="parameter" variability="fixed">
+      <String start="# the paper's attitude scenario (Figs. 9-10), 15 s&#10;attitude 5 pitch 5 roll 0 yaw 0 altitude 0&#10;attitude 4 pitch 0 roll 5&#10;attitude 6 pitch 0 roll 0&#10;"/>
+    </ScalarVariable>
+    <ScalarVariable name="mission_file" valueReference="1" description="A file holding the mission as text (absolute, or relative to the importer's working directory); empty: use mission" causality="parameter" variability="fixed">
+      <String start=""/>
+    </ScalarVariable>
+    <ScalarVariable name="speed" valueReference="2" description="Horizontal speed of a goto that gives none (and of no speed item before it); also the speed limit of position holds" causality="parameter" variability="fixed">
+      <Real unit="m/s" displayUnit="km/h" min="0.001" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="climb_rate" valueReference="3" description="Vertical speed of altitude changes and of a takeoff that gives no rate; a landing's descent down to flare_height" causality="parameter" variability="fixed">
+      <Real unit="m/s" displayUnit="km/h" min="0.001" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="vertical_accel" valueReference="4" description="Largest rate of change of the altitude profile's climb rate, and its braking" causality="parameter" variability="fixed">
+      <Real unit="m/s2" min="0.001" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="vertical_gain" valueReference="5" description="Climb rate of the altitude profile per m still to go, near its end" causality="parameter" variability="fixed">
+      <Real unit="1/s" min="0.001" max="100" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="land_rate" valueReference="6" description="Descent rate of a landing below flare_height when land gives no rate" causality="parameter" variability="fixed">
+      <Real unit="m/s" displayUnit="km/h" min="0.001" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="flare_height" valueReference="7" description="Height above the altitude at initialization (the ground, when starting on it) below which a landing descends at its land rate" causality="parameter" variability="fixed">
+      <Real unit="m" min="0" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="yaw_rate" valueReference="8" description="Rate at which the heading command turns to a new heading" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" min="0.000001" start="0.5235987755982988"/>
+    </ScalarVariable>
+    <ScalarVariable name="position_gain" valueReference="9" description="Velocity command per m of position error (along and across the leg)" causality="parameter" variability="fixed">
+      <Real unit="1/s" min="0" max="100" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_accel" valueReference="10" description="Largest rate of change of the velocity command, and the braking of the approach to a waypoint" causality="parameter" variability="fixed">
+      <Real unit="m/s2" min="0.001" start="1.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="velocity_smoothing" valueReference="11" description="Time constant with which the velocity command follows the position loop (0: at once); keeps position noise out of the acceleration feed-forward" causality="parameter" variability="fixed">
+      <Real unit="s" min="0" max="60" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="velocity_gain" valueReference="12" description="Horizontal acceleration command per m/s of velocity error" causality="parameter" variability="fixed">
+      <Real unit="1/s" min="0" max="100" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="velocity_integral_gain" valueReference="13" description="Horizontal acceleration per m of integrated velocity error [1/s2] (takes out wind and drag)" causality="parameter" variability="fixed">
+      <Real min="0" max="100" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="velocity_integral_limit" valueReference="14" description="Largest acceleration the velocity integrator may hold" causality="parameter" variability="fixed">
+      <Real unit="m/s2" min="0" start="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="drag_feedforward" valueReference="15" description="Horizontal acceleration feed-forward per m/s of velocity command (the momentum drag's m_dot/m, about 0.54 1/s in hover)" causality="parameter" variability="fixed">
+      <Real unit="1/s" min="0" max="100" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_tilt" valueReference="16" description="Largest tilt the acceleration command may ask for" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.3962634015954636" start="0.5235987755982988"/>
+    </ScalarVariable>
+    <ScalarVariable name="arrival_radius" valueReference="17" description="A goto is done within this horizontal distance of its waypoint ..." causality="parameter" variability="fixed">
+      <Real unit="m" min="0" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="arrival_height" valueReference="18" description="... within this distance of its altitude (also a takeoff) ..." causality="parameter" variability="fixed">
+      <Real unit="m" min="0" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="arrival_speed" valueReference="19" description="... and below this ground speed" causality="parameter" variability="fixed">
+      <Real unit="m/s" displayUnit="km/h" min="0" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="yaw_tolerance" valueReference="20" description="A yaw item is done within this heading error" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="0" max="3.141592653589793" start="0.03490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="liftoff_height" valueReference="21" description="A takeoff commands no tilt until this far above where it began (the legs are on the ground)" causality="parameter" variability="fixed">
+      <Real unit="m" min="0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="touchdown_margin" valueReference="22" description="Touchdown: the altitude stays this far above the descending altitude command ..." causality="parameter" variability="fixed">
+      <Real unit="m" min="0" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="touchdown_speed" valueReference="23" description="... with a vertical speed below this ..." causality="parameter" variability="fixed">
+      <Real unit="m/s" displayUnit="km/h" min="0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="touchdown_time" valueReference="24" description="... for this long; a land followed by more items ends this long after the touchdown" causality="parameter" variability="fixed">
+      <Real unit="s" min="0" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="landed_depth" valueReference="25" description="Landed, the altitude command is this far below the vehicle, so the altitude controller takes the rotor down" causality="parameter" variability="fixed">
+      <Real unit="m" min="0" start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="gravity" valueReference="26" description="Gravity, for the tilt that gives an acceleration" causality="parameter" variability="fixed">
+      <Real unit="m/s2" min="0.001" max="100" start="9.80665"/>
+    </ScalarVariable>
+    <ScalarVariable name="pos_n" valueReference="27" description="Position north" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pos_e" valueReference="28" description="Position east" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="h" valueReference="29" description="Altitude (positive up)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vel_n" valueReference="30" description="Ground velocity north" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vel_e" valueReference="31" description="Ground velocity east" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vel_d" valueReference="32" description="Ground velocity down" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi" valueReference="33" description="Heading" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi_cmd" valueReference="34" description="Roll command (+ right side down: moves right)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_cmd" valueReference="35" description="Pitch command (+ nose up: moves backwards)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi_cmd" valueReference="36" description="Heading command, in (-pi, pi]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="h_cmd" valueReference="37" description="Altitude command (positive up)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="climb_rate_cmd" valueReference="38" description="Climb rate of the altitude command (feed-forward for the altitude controller)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="phase" valueReference="39" description="Mission item being flown: 1 for the first, ...; the number of items + 1 once the mission is complete (then the position is held)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="landed" valueReference="40" description="1 after a landing's touchdown, until the next item (connect to the attitude controller's landed: it takes the rotor down); 0 otherwise" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="target_n" valueReference="41" description="Position being flown to or held, north" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="target_e" valueReference="42" description="Position being flown to or held, east" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="target_h" valueReference="43" description="Altitude the altitude command moves to" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="distance_to_target" valueReference="44" description="Horizontal distance to the target position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="vel_n_cmd" valueReference="45" description="Ground velocity command, north (0 in attitude items and on the ground)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="vel_e_cmd" valueReference="46" description="Ground velocity command, east" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,78 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Wind" guid="{1aafa3d7-9b1c-2556-212b-5eee1d273363}" description="Wind for the plants' wind inputs (NED velocity of the air mass): a constant mean wind, a step wind and a 1-cosine gust" version="0.1.0" generationTool="flightfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="Wind" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Initialization, trim results, resets"/>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi2Discard"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error: wrong calls, bad values, failed steps"/>
+    <Category name="logStatusFatal" description="Messages with status fmi2Fatal: internal errors"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="60" stepSize="0.01"/>
+  <ModelVariables>
+    <ScalarVariable name="mean_speed" valueReference="0" description="Constant wind speed" causality="parameter" variability="fixed">
+      <Real unit="m/s" displayUnit="km/h" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mean_from" valueReference="1" description="Direction the constant wind blows from (0 north, pi/2 east)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="step_time" valueReference="2" description="Time of the step wind: on from this time" causality="parameter" variability="fixed">
+      <Real unit="s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="step_speed" valueReference="3" description="Speed of the step wind (0: no step)" causality="parameter" variability="fixed">
+      <Real unit="m/s" displayUnit="km/h" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="step_from" valueReference="4" description="Direction the step wind blows from (0 north, pi/2 east)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gust_start" valueReference="5" description="Start time of the 1-cosine gust" causality="parameter" variability="fixed">
+      <Real unit="s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gust_length" valueReference="6" description="Duration of the 1-cosine gust (0: no gust)" causality="parameter" variability="fixed">
+      <Real unit="s" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gust_amplitude" valueReference="7" description="Horizontal peak speed of the gust, reached at mid-gust" causality="parameter" variability="fixed">
+      <Real unit="m/s" displayUnit="km/h" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gust_from" valueReference="8" description="Direction the horizontal gust blows from (0 north, pi/2 east)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gust_down" valueReference="9" description="Vertical peak speed of the gust, positive down (a downdraft)" causality="parameter" variability="fixed">
+      <Real unit="m/s" displayUnit="km/h" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_n" valueReference="10" description="Velocity of the air mass over the ground, north (a wind from the north is negative)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_e" valueReference="11" description="Velocity of the air mass over the ground, east (a wind from the east is negative)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_d" valueReference="12" description="Velocity of the air mass over the ground, down" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="11" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="12" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="13" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
