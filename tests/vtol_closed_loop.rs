@@ -2,191 +2,23 @@
 //! the way the co-simulation runner wires the FMUs (Gauss-Seidel: DuctedFan, VtolGuidance,
 //! VtolAttitude) at a communication step of 0.01 s: the paper's attitude scenario (its
 //! Figs. 9-10) and a mission with takeoff, waypoints, hovering and landing in a wind.
-//!
-//! Tuning: `ATTITUDE=pitch_gain=6,... GUIDANCE=velocity_gain=2,... TRACE=1 cargo test
-//! --release --test vtol_closed_loop -- --nocapture`.
 
 mod common;
 
-use common::closed_loop::Block;
-use flightfmu::models::ductedfan::DuctedFan;
-use flightfmu::models::vtol::{VtolAttitude, VtolGuidance};
+use common::closed_loop::{step_response, Sample, VtolLoop, PAPER_ATTITUDE};
 
-/// The communication step, s (`STEP=0.005` to try another).
-fn step_size() -> f64 {
-    std::env::var("STEP")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(0.01)
+/// The communication step, s.
+const STEP: f64 = 0.01;
+
+/// The loop with the default gains; `examples/tune.rs` flies it with others and traces it.
+fn closed_loop(plant: &[(&str, f64)], mission: &str, wind: (f64, f64)) -> VtolLoop {
+    VtolLoop::new(plant, mission, wind, &[], &[], STEP)
 }
-
-fn tuning(name: &str) -> Vec<(String, f64)> {
-    std::env::var(name)
-        .unwrap_or_default()
-        .split(',')
-        .filter(|s| !s.is_empty())
-        .map(|kv| {
-            let (k, v) = kv.split_once('=').unwrap();
-            (k.to_string(), v.parse().unwrap())
-        })
-        .collect()
-}
-
-fn as_refs(v: &[(String, f64)]) -> Vec<(&str, f64)> {
-    v.iter().map(|(k, x)| (k.as_str(), *x)).collect()
-}
-
-/// One sample of the flight.
-#[derive(Clone, Copy, Debug)]
-struct Sample {
-    t: f64,
-    phi: f64,
-    theta: f64,
-    psi: f64,
-    h: f64,
-    pos_n: f64,
-    pos_e: f64,
-    climb: f64,
-    ground_force: f64,
-    rotor_speed: f64,
-    phase: f64,
-    landed: f64,
-    distance: f64,
-    target_h: f64,
-    vanes_max: f64,
-}
-
-struct Loop {
-    plant: Block<DuctedFan>,
-    guidance: Block<VtolGuidance>,
-    attitude: Block<VtolAttitude>,
-    wind: (f64, f64),
-}
-
-impl Loop {
-    fn new(plant: &[(&str, f64)], mission: &str, wind: (f64, f64)) -> Loop {
-        let (g, a) = (tuning("GUIDANCE"), tuning("ATTITUDE"));
-        let mut plant = Block::<DuctedFan>::new(plant);
-        let mut guidance = Block::<VtolGuidance>::new(&as_refs(&g));
-        let vr = Block::<VtolGuidance>::vr("mission") as u32;
-        guidance.values.set_string(vr, mission);
-        let mut attitude = Block::<VtolAttitude>::new(&as_refs(&a));
-        plant.set("wind_n", wind.0);
-        plant.set("wind_e", wind.1);
-        plant.initialize();
-        guidance.take_from(&plant);
-        guidance.initialize();
-        attitude.take_from(&plant);
-        attitude.take_from(&guidance);
-        attitude.initialize();
-        Loop {
-            plant,
-            guidance,
-            attitude,
-            wind,
-        }
-    }
-
-    fn step(&mut self, t: f64) -> Result<Sample, String> {
-        self.plant.take_from(&self.attitude);
-        self.plant.set("wind_n", self.wind.0);
-        self.plant.set("wind_e", self.wind.1);
-        self.plant.step(t, step_size())?;
-        self.guidance.take_from(&self.plant);
-        self.guidance.step(t, step_size())?;
-        self.attitude.take_from(&self.plant);
-        self.attitude.take_from(&self.guidance);
-        self.attitude.step(t, step_size())?;
-        let (p, g) = (&self.plant, &self.guidance);
-        let s = Sample {
-            t: t + step_size(),
-            phi: p.get("phi"),
-            theta: p.get("theta"),
-            psi: p.get("psi"),
-            h: p.get("h"),
-            pos_n: p.get("pos_n"),
-            pos_e: p.get("pos_e"),
-            climb: -p.get("vel_d"),
-            ground_force: p.get("ground_force"),
-            rotor_speed: p.get("rotor_speed"),
-            phase: g.get("phase"),
-            landed: g.get("landed"),
-            distance: g.get("distance_to_target"),
-            target_h: g.get("target_h"),
-            vanes_max: ["vane1", "vane2", "vane3", "vane4"]
-                .iter()
-                .map(|v| p.get(v).abs())
-                .fold(0.0, f64::max),
-        };
-        let every: i64 = std::env::var("TRACE")
-            .ok()
-            .and_then(|v| v.parse().ok())
-            .unwrap_or(25);
-        let from: f64 = std::env::var("TRACE_FROM")
-            .ok()
-            .and_then(|v| v.parse().ok())
-            .unwrap_or(0.0);
-        if std::env::var("TRACE").is_ok()
-            && s.t >= from
-            && (s.t * 100.0).round() as i64 % every == 0
-        {
-            let a = &self.attitude;
-            println!(
-                "t {:6.2} ph {:2.0} l {:1.0} n {:6.2} e {:6.2} h {:6.2} dist {:5.2} vn {:5.2}/{:5.2} ve {:5.2}/{:5.2} th {:6.2}/{:6.2} phi {:6.2}/{:6.2} psi {:6.2} de {:6.2} da {:6.2} dr {:6.2} w {:6.1} gf {:5.1}",
-                s.t, s.phase, s.landed, s.pos_n, s.pos_e, s.h, s.distance,
-                p.get("vel_n"), g.get("vel_n_cmd"), p.get("vel_e"), g.get("vel_e_cmd"),
-                s.theta.to_degrees(), g.get("theta_cmd").to_degrees(), s.phi.to_degrees(), g.get("phi_cmd").to_degrees(),
-                s.psi.to_degrees(), a.get("elevator_cmd").to_degrees(), a.get("aileron_cmd").to_degrees(), a.get("rudder_cmd").to_degrees(),
-                s.rotor_speed, s.ground_force
-            );
-        }
-        Ok(s)
-    }
-
-    fn fly(&mut self, seconds: f64) -> Vec<Sample> {
-        let h = step_size();
-        (0..(seconds / h).round() as usize)
-            .map(|k| self.step(k as f64 * h).unwrap_or_else(|e| panic!("{e}")))
-            .collect()
-    }
-}
-
-/// Rise time to 90 % and overshoot (fraction of the step) of `signal` stepping from `from` to
-/// `to` at `t0`, judged until `t1`.
-fn step_response(
-    flight: &[Sample],
-    signal: impl Fn(&Sample) -> f64,
-    t0: f64,
-    t1: f64,
-    from: f64,
-    to: f64,
-) -> (f64, f64) {
-    let window: Vec<&Sample> = flight
-        .iter()
-        .filter(|s| s.t > t0 + 1e-9 && s.t <= t1 + 1e-9)
-        .collect();
-    let step = to - from;
-    let rise = window
-        .iter()
-        .find(|s| (signal(s) - from) / step >= 0.9)
-        .map_or(f64::INFINITY, |s| s.t - t0);
-    let peak = window
-        .iter()
-        .map(|s| (signal(s) - from) / step)
-        .fold(f64::NEG_INFINITY, f64::max);
-    (rise, peak - 1.0)
-}
-
-const PAPER: &str = "\
-attitude 5 pitch 5 roll 0 yaw 0 altitude 0
-attitude 4 pitch 0 roll 5
-attitude 6 pitch 0 roll 0
-";
 
 #[test]
 fn the_papers_attitude_scenario_steps_pitch_and_roll_quickly_holding_altitude_and_heading() {
     // hovering at 0 m from the start; the ground far below
-    let mut flight = Loop::new(&[("ground_height", -10.0)], PAPER, (0.0, 0.0));
+    let mut flight = closed_loop(&[("ground_height", -10.0)], PAPER_ATTITUDE, (0.0, 0.0));
     let f = flight.fly(15.0);
     let deg = 5f64.to_radians();
     let (pitch_rise, pitch_overshoot) = step_response(&f, |s| s.theta, 0.0, 5.0, 0.0, deg);
@@ -251,13 +83,8 @@ const SQUARE: &str = include_str!("../paths/square.mission");
 
 #[test]
 fn the_square_mission_in_a_wind_hovers_on_its_waypoints_and_lands_softly() {
-    // on the ground at 0 m with the rotor stopped; a 3 m/s wind from the north (`WIND=n,e` to
-    // try another)
-    let wind = std::env::var("WIND").ok().map_or((-3.0, 0.0), |w| {
-        let (n, e) = w.split_once(',').unwrap();
-        (n.parse().unwrap(), e.parse().unwrap())
-    });
-    let mut flight = Loop::new(&[], SQUARE, wind);
+    // on the ground at 0 m with the rotor stopped; a 3 m/s wind from the north
+    let mut flight = closed_loop(&[], SQUARE, (-3.0, 0.0));
     let f = flight.fly(100.0);
     // the hover items are the 3rd, 5th, ... (speed is no item): phases 3, 5, 7, 9 and 11
     let mut worst_hover: f64 = 0.0;
@@ -273,7 +100,7 @@ fn the_square_mission_in_a_wind_hovers_on_its_waypoints_and_lands_softly() {
             .iter()
             .map(|s| (s.h - s.target_h).abs())
             .fold(0.0, f64::max);
-        let duration = hover.last().unwrap().t - hover[0].t + step_size();
+        let duration = hover.last().unwrap().t - hover[0].t + STEP;
         println!(
             "waypoint {}: reached at {:5.1} s, hovered {duration:.2} s within {distance:.3} m of it, altitude within {altitude:.3} m",
             corner + 1,
@@ -349,39 +176,4 @@ fn the_square_mission_in_a_wind_hovers_on_its_waypoints_and_lands_softly() {
         end.rotor_speed
     );
     assert!(yaw < 10.0, "heading off by {yaw} deg");
-}
-
-/// Attitude gains for the paper's scenario, for tuning: `cargo test --release --test
-/// vtol_closed_loop tune_attitude -- --ignored --nocapture`.
-#[test]
-#[ignore]
-fn tune_attitude() {
-    let deg = 5f64.to_radians();
-    let extra = std::env::var("EXTRA").unwrap_or_default();
-    for angle in [4.0, 5.0, 6.0, 8.0] {
-        for rate in [0.2, 0.3, 0.4, 0.5] {
-            for ki in [0.0, 0.5, 1.0, 2.0] {
-                std::env::set_var("ATTITUDE", format!("pitch_gain={angle},roll_gain={angle},pitch_rate_gain={rate},roll_rate_gain={rate},pitch_integral_gain={ki},roll_integral_gain={ki}{extra}"));
-                let mut flight = Loop::new(&[("ground_height", -10.0)], PAPER, (0.0, 0.0));
-                let f = flight.fly(15.0);
-                let (pr, po) = step_response(&f, |s| s.theta, 0.0, 5.0, 0.0, deg);
-                let (rr, ro) = step_response(&f, |s| s.phi, 5.0, 9.0, 0.0, deg);
-                let (pb, pbo) = step_response(&f, |s| s.theta, 5.0, 9.0, deg, 0.0);
-                let (rb, rbo) = step_response(&f, |s| s.phi, 9.0, 15.0, deg, 0.0);
-                let hold = f
-                    .iter()
-                    .filter(|s| s.t > 1.0 && s.t <= 5.0)
-                    .map(|s| (s.theta - deg).abs())
-                    .fold(0.0, f64::max)
-                    .to_degrees();
-                let yaw = f
-                    .iter()
-                    .map(|s| s.psi.abs())
-                    .fold(0.0, f64::max)
-                    .to_degrees();
-                println!("angle {angle} rate {rate} ki {ki}: pitch {pr:.2} s {:4.1} %, back {pb:.2} s {:4.1} %; roll {rr:.2} s {:4.1} %, back {rb:.2} s {:4.1} %; pitch hold {hold:.2} deg, yaw {yaw:.2} deg",
-                    po * 100.0, pbo * 100.0, ro * 100.0, rbo * 100.0);
-            }
-        }
-    }
 }
