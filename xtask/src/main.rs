@@ -11,6 +11,7 @@
 //! - `descriptions`, `references`: rewrite the checked-in `modelDescription/<id>.xml` and
 //!   `modelDescription/<id>_ref.csv` from the build (see `reference.rs`).
 
+mod documentation;
 mod package;
 mod python;
 mod reference;

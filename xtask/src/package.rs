@@ -87,7 +87,7 @@ fn package(root: &Path, fmu: &Fmu, dist: &Path) -> Result<PathBuf, String> {
     let binary = std::fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
     let template = std::fs::read_to_string(root.join(fmu.documentation))
         .map_err(|e| format!("{}: {e}", fmu.documentation))?;
-    let documentation = template.replace("<!-- VARIABLES -->", &variables_table(fmu.info));
+    let documentation = crate::documentation::page(id, &template, &variables_table(fmu.info));
     let path = dist.join(format!("{id}.fmu"));
     let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
