@@ -84,7 +84,10 @@ fn a_restored_state_continues_identically_in_memory_and_serialized() {
     let first = common::assert_state_restores(&fmu, &mut fan, |f| record(f, &fmu, 200, 0.01));
     let theta = first.last().unwrap()[4];
     assert!(theta.abs() > 1e-3 && theta.abs() < 0.5, "theta {theta}");
-    assert!(first.last().unwrap()[1] > 0.1, "the wind did not carry it east");
+    assert!(
+        first.last().unwrap()[1] > 0.1,
+        "the wind did not carry it east"
+    );
 }
 
 #[test]

@@ -419,11 +419,21 @@ fn the_default_solver_step_is_accurate_against_a_much_finer_one() {
 fn log_categories_filter_the_debug_messages_and_errors_always_come_with_their_reason() {
     let fmu = Fmu::load("F16", "logging");
     let mut f16 = fmu.instantiate("f16"); // loggingOn = false
-    let trim_events = |f16: &common::Instance| f16.messages().iter().filter(|m| m.contains("logEvents") && m.contains("trim")).count();
+    let trim_events = |f16: &common::Instance| {
+        f16.messages()
+            .iter()
+            .filter(|m| m.contains("logEvents") && m.contains("trim"))
+            .count()
+    };
     // Logging off altogether: a refused call still says why, under its category.
     assert_eq!(f16.set_debug_logging(false, &[]), fmi2OK);
     assert_eq!(f16.set_real("xcg", 9.0), fmi2Error);
-    assert!(f16.last_message().contains("logStatusError: fmi2SetReal: xcg"), "{}", f16.last_message());
+    assert!(
+        f16.last_message()
+            .contains("logStatusError: fmi2SetReal: xcg"),
+        "{}",
+        f16.last_message()
+    );
     // Only the listed categories: no events.
     assert_eq!(f16.set_debug_logging(true, &["logStatusError"]), fmi2OK);
     f16.initialize(&[], &[]);
@@ -446,7 +456,11 @@ fn log_categories_filter_the_debug_messages_and_errors_always_come_with_their_re
 fn the_status_functions_answer_as_the_standard_says() {
     let fmu = Fmu::load("F16", "status");
     let mut f16 = fmu.instantiate("f16");
-    assert_eq!(f16.do_step_status(), fmi2Error, "before initialization: wrong state");
+    assert_eq!(
+        f16.do_step_status(),
+        fmi2Error,
+        "before initialization: wrong state"
+    );
     f16.initialize(&[], &[]);
     f16.step(0.01);
     // No step is ever pending: the DoStep status is not available, and nothing to cancel.
@@ -468,7 +482,11 @@ fn a_state_is_freed_by_the_instance_that_made_it() {
     assert_eq!(b.set_state(state), fmi2OK);
     let mut s = state;
     assert_eq!(unsafe { b.raw_free_state(&mut s) }, fmi2Error);
-    assert!(b.last_message().contains("another instance"), "{}", b.last_message());
+    assert!(
+        b.last_message().contains("another instance"),
+        "{}",
+        b.last_message()
+    );
     a.free_state(state);
     // States left unfreed are freed with their instance (no leak, no double free).
     let _left = a.get_state();
@@ -484,7 +502,10 @@ fn a_trim_that_cannot_converge_is_an_error_with_its_residual_and_can_be_correcte
     assert_eq!(f16.set_real("vt_0", 30.0), fmi2OK); // far too slow to fly level
     assert_eq!(f16.exit_init(), fmi2Error);
     let m = f16.last_message();
-    assert!(m.contains("fmi2ExitInitializationMode") && m.contains("trim") && m.contains("residual"), "{m}");
+    assert!(
+        m.contains("fmi2ExitInitializationMode") && m.contains("trim") && m.contains("residual"),
+        "{m}"
+    );
     // Still in initialization mode: a flyable speed, and it goes on.
     assert_eq!(f16.set_real("vt_0", 150.0), fmi2OK);
     assert_eq!(f16.exit_init(), fmi2OK, "{}", f16.last_message());

@@ -16,7 +16,9 @@ fn initialized() -> Instance<F16> {
 fn edited(f16: &Instance<F16>, edit: impl FnOnce(&mut Vec<u8>)) -> Vec<u8> {
     let info = F16::info();
     let bytes = f16.serialize(&f16.snapshot());
-    let mut payload = blob::open(info.identifier, info.guid(), &bytes).unwrap().to_vec();
+    let mut payload = blob::open(info.identifier, info.guid(), &bytes)
+        .unwrap()
+        .to_vec();
     edit(&mut payload);
     blob::seal(info.identifier, info.guid(), &payload)
 }
@@ -28,17 +30,23 @@ const XCG: usize = 1 + 8 + 8 + 1 + 4 + 1;
 #[test]
 fn a_state_with_a_parameter_outside_its_range_is_refused_like_a_set() {
     let f16 = initialized();
-    let bad = edited(&f16, |p| p[XCG..XCG + 8].copy_from_slice(&5.0f64.to_le_bytes()));
+    let bad = edited(&f16, |p| {
+        p[XCG..XCG + 8].copy_from_slice(&5.0f64.to_le_bytes())
+    });
     let err = f16.deserialize(&bad).err().expect("accepted xcg = 5");
     assert!(err.contains("xcg") && err.contains("[0.1, 0.6]"), "{err}");
-    let nan = edited(&f16, |p| p[XCG..XCG + 8].copy_from_slice(&f64::NAN.to_le_bytes()));
+    let nan = edited(&f16, |p| {
+        p[XCG..XCG + 8].copy_from_slice(&f64::NAN.to_le_bytes())
+    });
     assert!(f16.deserialize(&nan).is_err());
 }
 
 #[test]
 fn a_state_with_a_time_that_is_not_finite_is_refused() {
     let f16 = initialized();
-    let bad = edited(&f16, |p| p[9..17].copy_from_slice(&f64::INFINITY.to_le_bytes()));
+    let bad = edited(&f16, |p| {
+        p[9..17].copy_from_slice(&f64::INFINITY.to_le_bytes())
+    });
     assert!(f16.deserialize(&bad).err().unwrap().contains("time"));
 }
 

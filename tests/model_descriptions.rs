@@ -24,11 +24,25 @@ fn every_variable_is_named_once_described_and_in_a_known_unit() {
         for v in info.variables {
             let id = info.identifier;
             assert!(names.insert(v.name), "{id}: {} twice", v.name);
-            assert!(!v.description.is_empty(), "{id}: {} has no description", v.name);
-            assert!(v.unit.is_empty() || description::unit(v.unit).is_some(), "{id}: {} has the unknown unit {}", v.name, v.unit);
+            assert!(
+                !v.description.is_empty(),
+                "{id}: {} has no description",
+                v.name
+            );
+            assert!(
+                v.unit.is_empty() || description::unit(v.unit).is_some(),
+                "{id}: {} has the unknown unit {}",
+                v.name,
+                v.unit
+            );
             assert!(v.min <= v.max, "{id}: {}", v.name);
             for input in v.depends_on {
-                assert!(info.variable(input).is_some_and(|(_, i)| i.causality == Causality::Input), "{id}: {} depends on {input}", v.name);
+                assert!(
+                    info.variable(input)
+                        .is_some_and(|(_, i)| i.causality == Causality::Input),
+                    "{id}: {} depends on {input}",
+                    v.name
+                );
             }
         }
     }
@@ -43,7 +57,13 @@ fn every_start_value_lies_in_its_own_valid_range() {
                 Start::Integer(i) => i as f64,
                 _ => continue,
             };
-            assert!(value.is_finite() && value >= v.min && value <= v.max, "{}: {} = {value} outside {}", info.identifier, v.name, v.range_text());
+            assert!(
+                value.is_finite() && value >= v.min && value <= v.max,
+                "{}: {} = {value} outside {}",
+                info.identifier,
+                v.name,
+                v.range_text()
+            );
         }
     }
 }
@@ -52,7 +72,11 @@ fn every_start_value_lies_in_its_own_valid_range() {
 fn the_guid_follows_the_description() {
     for info in all() {
         let xml = info.model_description_xml();
-        assert!(xml.contains(&format!("guid=\"{}\"", info.guid())), "{}", info.identifier);
+        assert!(
+            xml.contains(&format!("guid=\"{}\"", info.guid())),
+            "{}",
+            info.identifier
+        );
     }
     let guids: std::collections::HashSet<&str> = all().iter().map(|i| i.guid()).collect();
     assert_eq!(guids.len(), all().len(), "two models share a GUID");

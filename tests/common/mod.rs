@@ -63,9 +63,11 @@ type Deserialize =
     unsafe extern "C" fn(fmi2Component, *const fmi2Byte, usize, *mut fmi2FMUstate) -> fmi2Status;
 type RealStatus = unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Real) -> fmi2Status;
 type Free = unsafe extern "C" fn(fmi2Component);
-type DebugLogging = unsafe extern "C" fn(fmi2Component, fmi2Boolean, usize, *const fmi2String) -> fmi2Status;
+type DebugLogging =
+    unsafe extern "C" fn(fmi2Component, fmi2Boolean, usize, *const fmi2String) -> fmi2Status;
 type Status = unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Status) -> fmi2Status;
-type BoolStatus = unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Boolean) -> fmi2Status;
+type BoolStatus =
+    unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Boolean) -> fmi2Status;
 
 /// An unpacked FMU with its binary loaded.
 pub struct Fmu {
@@ -121,7 +123,11 @@ pub fn assert_state_restores<T: PartialEq + std::fmt::Debug>(
     let restored = other.deserialize(&bytes).expect("deserialize");
     assert_eq!(other.set_state(restored), fmi2OK);
     other.time = time;
-    assert_eq!(fly(&mut other), first, "serialized state, in another instance");
+    assert_eq!(
+        fly(&mut other),
+        first,
+        "serialized state, in another instance"
+    );
     other.free_state(restored);
     instance.free_state(saved);
     first
@@ -440,9 +446,14 @@ impl<'a> Instance<'a> {
         t
     }
     pub fn set_debug_logging(&self, on: bool, categories: &[&str]) -> fmi2Status {
-        let names: Vec<CString> = categories.iter().map(|c| CString::new(*c).unwrap()).collect();
+        let names: Vec<CString> = categories
+            .iter()
+            .map(|c| CString::new(*c).unwrap())
+            .collect();
         let pointers: Vec<fmi2String> = names.iter().map(|c| c.as_ptr()).collect();
-        unsafe { (self.fmu.debug_logging)(self.c, on as fmi2Boolean, pointers.len(), pointers.as_ptr()) }
+        unsafe {
+            (self.fmu.debug_logging)(self.c, on as fmi2Boolean, pointers.len(), pointers.as_ptr())
+        }
     }
     pub fn do_step_status(&self) -> fmi2Status {
         let mut s = 99;

@@ -51,7 +51,12 @@ pub struct Command {
 
 /// The required acceleration toward the look-ahead point (CONTROL.md step 2).
 /// Returns the acceleration, the look-ahead point and the path's curvature there.
-pub fn required_acceleration(path: &Path, nearest: &Projection, aircraft: &Aircraft, gains: &Gains) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
+pub fn required_acceleration(
+    path: &Path,
+    nearest: &Projection,
+    aircraft: &Aircraft,
+    gains: &Gains,
+) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
     let v = aircraft.ground_velocity;
     let speed = v.norm().max(1.0);
     let v_hat = v / speed;
@@ -79,18 +84,30 @@ pub fn required_acceleration(path: &Path, nearest: &Projection, aircraft: &Aircr
 /// - Where little lift is needed (a vertical climb) its direction says little, so the roll
 ///   aims at f⊥ + bank_fade·g·n̂, with n̂ the direction the path will curve next (at the
 ///   look-ahead point): the aircraft rolls into the plane of the coming arc while unloaded.
-pub fn lift_command(acceleration: &Vector3<f64>, along: f64, next_turn: &Vector3<f64>, aircraft: &Aircraft, gains: &Gains) -> (f64, f64) {
+pub fn lift_command(
+    acceleration: &Vector3<f64>,
+    along: f64,
+    next_turn: &Vector3<f64>,
+    aircraft: &Aircraft,
+    gains: &Gains,
+) -> (f64, f64) {
     let w = aircraft.air_velocity;
     let w_hat = w / w.norm().max(1.0);
     let v_hat = aircraft.ground_velocity / aircraft.ground_velocity.norm().max(1.0);
     let f = acceleration + v_hat * along - Vector3::new(0.0, 0.0, gains.g);
     let lift = f - w_hat * f.dot(&w_hat);
     let turn = next_turn - w_hat * next_turn.dot(&w_hat);
-    let turn = if turn.norm() > 1e-9 { turn.normalize() } else { Vector3::zeros() };
+    let turn = if turn.norm() > 1e-9 {
+        turn.normalize()
+    } else {
+        Vector3::zeros()
+    };
     let reference = lift + turn * (gains.bank_fade * gains.g);
     let body = aircraft.attitude.inverse_transform_vector(&reference);
     let mut bank_error = body.y.atan2(-body.z);
-    if reference.norm() < gains.push_limit * gains.g && bank_error.abs() > std::f64::consts::FRAC_PI_2 {
+    if reference.norm() < gains.push_limit * gains.g
+        && bank_error.abs() > std::f64::consts::FRAC_PI_2
+    {
         bank_error -= std::f64::consts::PI.copysign(bank_error);
     }
     let fade = (reference.norm() / (gains.bank_fade * gains.g)).min(1.0);
@@ -99,12 +116,25 @@ pub fn lift_command(acceleration: &Vector3<f64>, along: f64, next_turn: &Vector3
 }
 
 /// The whole guidance law at one instant; `progress` is the path distance reached so far.
-pub fn guide(path: &Path, progress: f64, aircraft: &Aircraft, airspeed: f64, gains: &Gains) -> Command {
+pub fn guide(
+    path: &Path,
+    progress: f64,
+    aircraft: &Aircraft,
+    airspeed: f64,
+    gains: &Gains,
+) -> Command {
     let nearest = path.project(&aircraft.position, progress, 3000.0);
-    let (acceleration, lookahead, next_turn) = required_acceleration(path, &nearest, aircraft, gains);
+    let (acceleration, lookahead, next_turn) =
+        required_acceleration(path, &nearest, aircraft, gains);
     let along = gains.speed_gain * (path.speed - airspeed);
     let (nz, bank_error) = lift_command(&acceleration, along, &next_turn, aircraft, gains);
-    Command { acceleration, lookahead, nz, bank_error, projection: nearest }
+    Command {
+        acceleration,
+        lookahead,
+        nz,
+        bank_error,
+        projection: nearest,
+    }
 }
 
 #[cfg(test)]
@@ -113,27 +143,60 @@ mod tests {
     use crate::math::attitude::Euler;
     use crate::models::fixedwing::path::PAPER_PATH;
 
-    const GAINS: Gains = Gains { lookahead_time: 1.5, lookahead_min: 50.0, l1_gain: 2.0, speed_gain: 0.5, nz_max: 9.0, nz_min: -3.0, push_limit: 0.5, bank_fade: 0.2, g: 9.80665 };
+    const GAINS: Gains = Gains {
+        lookahead_time: 1.5,
+        lookahead_min: 50.0,
+        l1_gain: 2.0,
+        speed_gain: 0.5,
+        nz_max: 9.0,
+        nz_min: -3.0,
+        push_limit: 0.5,
+        bank_fade: 0.2,
+        g: 9.80665,
+    };
 
     fn level(position: Vector3<f64>, heading: f64, speed: f64) -> Aircraft {
         let velocity = Vector3::new(heading.cos(), heading.sin(), 0.0) * speed;
-        Aircraft { position, ground_velocity: velocity, air_velocity: velocity, attitude: Euler::new(0.0, 0.0, heading).to_quaternion() }
+        Aircraft {
+            position,
+            ground_velocity: velocity,
+            air_velocity: velocity,
+            attitude: Euler::new(0.0, 0.0, heading).to_quaternion(),
+        }
     }
 
     #[test]
     fn on_a_straight_path_level_flight_needs_one_g_and_no_bank() {
         let path = Path::parse("start 0 0 0 heading 0 gamma 0 speed 150\nline 5000").unwrap();
-        let c = guide(&path, 0.0, &level(Vector3::new(100.0, 0.0, 0.0), 0.0, 150.0), 150.0, &GAINS);
+        let c = guide(
+            &path,
+            0.0,
+            &level(Vector3::new(100.0, 0.0, 0.0), 0.0, 150.0),
+            150.0,
+            &GAINS,
+        );
         assert!(c.acceleration.norm() < 1e-9);
-        assert!((c.nz - 1.0).abs() < 1e-12 && c.bank_error.abs() < 1e-12, "{c:?}");
+        assert!(
+            (c.nz - 1.0).abs() < 1e-12 && c.bank_error.abs() < 1e-12,
+            "{c:?}"
+        );
     }
 
     #[test]
     fn right_of_the_path_it_banks_left_toward_it() {
         let path = Path::parse("start 0 0 0 heading 0 gamma 0 speed 150\nline 5000").unwrap();
-        let c = guide(&path, 0.0, &level(Vector3::new(100.0, 20.0, 0.0), 0.0, 150.0), 150.0, &GAINS);
+        let c = guide(
+            &path,
+            0.0,
+            &level(Vector3::new(100.0, 20.0, 0.0), 0.0, 150.0),
+            150.0,
+            &GAINS,
+        );
         // Roll left; until it has rolled, the lift axis is asked for no more than now.
-        assert!(c.acceleration.y < 0.0 && c.bank_error < 0.0 && (c.nz - 1.0).abs() < 1e-9, "{c:?}");
+        assert!(
+            c.acceleration.y < 0.0 && c.bank_error < 0.0 && (c.nz - 1.0).abs() < 1e-9,
+            "{c:?}"
+        );
     }
 
     #[test]
@@ -143,7 +206,11 @@ mod tests {
         let aircraft = level(Vector3::new(122.0, 0.0, 0.0), 0.0, 156.0);
         let c = guide(&path, 122.0, &aircraft, 156.0, &GAINS);
         let expected = 1.0 + 156.0f64.powi(2) / 518.0 / 9.80665;
-        assert!((c.nz - expected).abs() < 1e-9, "nz {} expected about {expected}", c.nz);
+        assert!(
+            (c.nz - expected).abs() < 1e-9,
+            "nz {} expected about {expected}",
+            c.nz
+        );
         assert!(c.bank_error.abs() < 1e-9);
     }
 
@@ -155,10 +222,19 @@ mod tests {
         let on_path = path.at(s);
         let attitude = Euler::new(0.0, std::f64::consts::FRAC_PI_2, 0.0).to_quaternion();
         let velocity = on_path.tangent * 120.0;
-        let aircraft = Aircraft { position: on_path.point, ground_velocity: velocity, air_velocity: velocity, attitude };
+        let aircraft = Aircraft {
+            position: on_path.point,
+            ground_velocity: velocity,
+            air_velocity: velocity,
+            attitude,
+        };
         let c = guide(&path, s, &aircraft, 120.0, &GAINS);
         // The next arc turns east: the lift must point east, a quarter roll to the right.
         assert!(c.nz.is_finite() && c.bank_error.is_finite());
-        assert!((c.bank_error - std::f64::consts::FRAC_PI_2).abs() < 0.05, "{}", c.bank_error);
+        assert!(
+            (c.bank_error - std::f64::consts::FRAC_PI_2).abs() < 0.05,
+            "{}",
+            c.bank_error
+        );
     }
 }

@@ -28,10 +28,20 @@ line 3000      # level flight east
 
 #[derive(Clone, Debug, PartialEq)]
 enum Piece {
-    Line { start: Vector3<f64>, direction: Vector3<f64>, length: f64 },
+    Line {
+        start: Vector3<f64>,
+        direction: Vector3<f64>,
+        length: f64,
+    },
     /// Starts at `center - radius·inward`, flying along `tangent`, turning by `angle` toward
     /// `inward` (the unit vector from the start toward the centre).
-    Arc { center: Vector3<f64>, radius: f64, inward: Vector3<f64>, tangent: Vector3<f64>, angle: f64 },
+    Arc {
+        center: Vector3<f64>,
+        radius: f64,
+        inward: Vector3<f64>,
+        tangent: Vector3<f64>,
+        angle: f64,
+    },
 }
 
 impl Piece {
@@ -46,8 +56,16 @@ impl Piece {
     /// distance `s` from the piece's start.
     fn at(&self, s: f64) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
         match *self {
-            Piece::Line { start, direction, .. } => (start + direction * s, direction, Vector3::zeros()),
-            Piece::Arc { center, radius, inward, tangent, .. } => {
+            Piece::Line {
+                start, direction, ..
+            } => (start + direction * s, direction, Vector3::zeros()),
+            Piece::Arc {
+                center,
+                radius,
+                inward,
+                tangent,
+                ..
+            } => {
                 let (sin, cos) = (s / radius).sin_cos();
                 let point = center + (tangent * sin - inward * cos) * radius;
                 let direction = tangent * cos + inward * sin;
@@ -60,12 +78,26 @@ impl Piece {
     /// The distance along the piece of the point nearest to `x`, within the piece.
     fn project(&self, x: &Vector3<f64>) -> f64 {
         match *self {
-            Piece::Line { start, direction, length } => (x - start).dot(&direction).clamp(0.0, length),
-            Piece::Arc { center, radius, inward, tangent, angle } => {
+            Piece::Line {
+                start,
+                direction,
+                length,
+            } => (x - start).dot(&direction).clamp(0.0, length),
+            Piece::Arc {
+                center,
+                radius,
+                inward,
+                tangent,
+                angle,
+            } => {
                 let r = x - center;
                 let phi = r.dot(&tangent).atan2(-r.dot(&inward));
                 // Angles just before the start (negative) stay at the start.
-                let phi = if phi < -0.5 * (2.0 * std::f64::consts::PI - angle) { phi + 2.0 * std::f64::consts::PI } else { phi };
+                let phi = if phi < -0.5 * (2.0 * std::f64::consts::PI - angle) {
+                    phi + 2.0 * std::f64::consts::PI
+                } else {
+                    phi
+                };
                 radius * phi.clamp(0.0, angle)
             }
         }
@@ -83,7 +115,11 @@ pub struct Path {
 
 /// Unit direction of flight in NED from heading and flight-path angle (up positive).
 pub fn direction(heading: f64, gamma: f64) -> Vector3<f64> {
-    Vector3::new(gamma.cos() * heading.cos(), gamma.cos() * heading.sin(), -gamma.sin())
+    Vector3::new(
+        gamma.cos() * heading.cos(),
+        gamma.cos() * heading.sin(),
+        -gamma.sin(),
+    )
 }
 
 /// Where the aircraft is relative to the path.
@@ -110,13 +146,17 @@ impl Path {
             if line.is_empty() {
                 continue;
             }
-            let at = |message: String| format!("path line {}: {message} (\"{}\")", number + 1, raw.trim());
+            let at = |message: String| {
+                format!("path line {}: {message} (\"{}\")", number + 1, raw.trim())
+            };
             let words: Vec<&str> = line.split_whitespace().collect();
             let numbers = |indices: &[usize]| -> Result<Vec<f64>, String> {
                 indices
                     .iter()
                     .map(|&i| {
-                        let word = words.get(i).ok_or_else(|| at(format!("expected a number in position {}", i + 1)))?;
+                        let word = words.get(i).ok_or_else(|| {
+                            at(format!("expected a number in position {}", i + 1))
+                        })?;
                         word.parse::<f64>()
                             .ok()
                             .filter(|v| v.is_finite())
@@ -146,13 +186,19 @@ impl Path {
                     heading_now = direction(v[3].to_radians(), v[4].to_radians());
                     start = Some((position, heading_now, v[5]));
                 }
-                _ if start.is_none() => return Err(at("the path must begin with a start line".into())),
+                _ if start.is_none() => {
+                    return Err(at("the path must begin with a start line".into()))
+                }
                 "line" => {
                     let length = numbers(&[1])?[0];
                     if length <= 0.0 {
                         return Err(at("a line's length must be > 0".into()));
                     }
-                    pieces.push(Piece::Line { start: position, direction: heading_now, length });
+                    pieces.push(Piece::Line {
+                        start: position,
+                        direction: heading_now,
+                        length,
+                    });
                     position += heading_now * length;
                 }
                 "arc" => {
@@ -167,13 +213,21 @@ impl Path {
                     let axis = heading_now.cross(&end);
                     let angle = axis.norm().atan2(heading_now.dot(&end));
                     if angle < 1e-6 {
-                        return Err(at("the arc does not change the direction of flight: use a line".into()));
+                        return Err(at(
+                            "the arc does not change the direction of flight: use a line".into(),
+                        ));
                     }
                     if axis.norm() < 1e-6 {
                         return Err(at("a 180° arc has no plane: split it into two arcs".into()));
                     }
                     let inward = axis.normalize().cross(&heading_now);
-                    let arc = Piece::Arc { center: position + inward * radius, radius, inward, tangent: heading_now, angle };
+                    let arc = Piece::Arc {
+                        center: position + inward * radius,
+                        radius,
+                        inward,
+                        tangent: heading_now,
+                        angle,
+                    };
                     let (end_point, end_direction, _) = arc.at(arc.length());
                     pieces.push(arc);
                     position = end_point;
@@ -182,7 +236,9 @@ impl Path {
                 other => return Err(at(format!("unknown item \"{other}\" (start, line or arc)"))),
             }
         }
-        let Some((_, _, speed)) = start else { return Err("the path is empty: it needs a start line".into()) };
+        let Some((_, _, speed)) = start else {
+            return Err("the path is empty: it needs a start line".into());
+        };
         if pieces.is_empty() {
             return Err("the path has no segment after its start".into());
         }
@@ -192,7 +248,11 @@ impl Path {
             starts.push(s);
             s += piece.length();
         }
-        Ok(Path { pieces, starts, speed })
+        Ok(Path {
+            pieces,
+            starts,
+            speed,
+        })
     }
 
     pub fn length(&self) -> f64 {
@@ -202,16 +262,32 @@ impl Path {
     /// Point, tangent and curvature at distance `s`; beyond the end the path goes straight on.
     pub fn at(&self, s: f64) -> Projection {
         let s = s.max(0.0);
-        let piece = self.starts.iter().rposition(|&start| start <= s).unwrap_or(0);
+        let piece = self
+            .starts
+            .iter()
+            .rposition(|&start| start <= s)
+            .unwrap_or(0);
         let last = self.pieces.len() - 1;
         let local = s - self.starts[piece];
         if piece == last && local > self.pieces[last].length() {
             let end = self.pieces[last].length();
             let (point, tangent, _) = self.pieces[last].at(end);
-            return Projection { s, point: point + tangent * (local - end), tangent, curvature: Vector3::zeros(), piece };
+            return Projection {
+                s,
+                point: point + tangent * (local - end),
+                tangent,
+                curvature: Vector3::zeros(),
+                piece,
+            };
         }
         let (point, tangent, curvature) = self.pieces[piece].at(local);
-        Projection { s, point, tangent, curvature, piece }
+        Projection {
+            s,
+            point,
+            tangent,
+            curvature,
+            piece,
+        }
     }
 
     /// The nearest point to `x` at or after `from` (the aircraft's progress so far), among the
@@ -261,7 +337,11 @@ mod tests {
         assert!((top_of_arc.tangent - Vector3::new(0.0, 0.0, -1.0)).norm() < 1e-12);
         let end = path.at(path.length() - 3000.0);
         // The second arc turns from up to east: centre 518 m east, ends 518 m higher.
-        assert!((end.point - Vector3::new(640.0, 518.0, -(518.0 + 244.0 + 518.0))).norm() < 1e-9, "{}", end.point);
+        assert!(
+            (end.point - Vector3::new(640.0, 518.0, -(518.0 + 244.0 + 518.0))).norm() < 1e-9,
+            "{}",
+            end.point
+        );
         assert!((end.tangent - Vector3::y()).norm() < 1e-12);
     }
 
@@ -270,7 +350,10 @@ mod tests {
         let path = Path::parse(PAPER_PATH).unwrap();
         let p = path.at(122.0 + 100.0);
         assert!((p.curvature.norm() - 1.0 / 518.0).abs() < 1e-12);
-        assert!((p.point + p.curvature * 518.0 * 518.0 - Vector3::new(122.0, 0.0, -518.0)).norm() < 1e-9);
+        assert!(
+            (p.point + p.curvature * 518.0 * 518.0 - Vector3::new(122.0, 0.0, -518.0)).norm()
+                < 1e-9
+        );
     }
 
     #[test]
@@ -286,7 +369,11 @@ mod tests {
         // Beyond the end the path goes on straight east.
         let far = path.at(path.length() + 500.0);
         assert!((far.point - path.at(path.length()).point - Vector3::y() * 500.0).norm() < 1e-9);
-        let p = path.project(&(far.point + Vector3::new(0.0, 0.0, 7.0)), path.length() - 100.0, 2000.0);
+        let p = path.project(
+            &(far.point + Vector3::new(0.0, 0.0, 7.0)),
+            path.length() - 100.0,
+            2000.0,
+        );
         assert!((p.s - (path.length() + 500.0)).abs() < 1e-9);
     }
 
@@ -296,10 +383,22 @@ mod tests {
             ("", "empty"),
             ("line 100", "must begin with a start"),
             ("start 0 0 0 heading 0 gamma 0 speed 100\nline -5", "line 2"),
-            ("start 0 0 0 heading 0 gamma 0 speed 100\narc 500 heading 0 gamma 0", "does not change"),
-            ("start 0 0 0 heading 0 gamma 0 speed 100\narc 500 heading 180 gamma 0", "180"),
-            ("start 0 0 0 heading 0 gamma 0 speed 100\nloop 5", "unknown item"),
-            ("start 0 0 0 heading x gamma 0 speed 100", "\"x\" is not a finite number"),
+            (
+                "start 0 0 0 heading 0 gamma 0 speed 100\narc 500 heading 0 gamma 0",
+                "does not change",
+            ),
+            (
+                "start 0 0 0 heading 0 gamma 0 speed 100\narc 500 heading 180 gamma 0",
+                "180",
+            ),
+            (
+                "start 0 0 0 heading 0 gamma 0 speed 100\nloop 5",
+                "unknown item",
+            ),
+            (
+                "start 0 0 0 heading x gamma 0 speed 100",
+                "\"x\" is not a finite number",
+            ),
             ("start 0 0 0 heading 0 gamma 0 speed 100", "no segment"),
         ] {
             let err = Path::parse(text).unwrap_err();
