@@ -6,6 +6,8 @@
 
 use std::fmt::Write;
 
+pub use super::declare::BaseType;
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Causality {
     Parameter,
@@ -35,6 +37,15 @@ pub enum Start {
 }
 
 impl Start {
+    pub const fn base_type(&self) -> BaseType {
+        match self {
+            Start::Real(_) => BaseType::Real,
+            Start::Integer(_) => BaseType::Integer,
+            Start::Boolean(_) => BaseType::Boolean,
+            Start::String(_) => BaseType::String,
+        }
+    }
+
     pub fn type_name(&self) -> &'static str {
         match self {
             Start::Real(_) => "Real",
@@ -81,6 +92,23 @@ impl Variable {
             max: f64::INFINITY,
             depends_on: &[],
         }
+    }
+
+    /// A variable of a group (see [`super::declare`]), named when its group is declared.
+    pub(crate) const fn declared(
+        unit: &'static str,
+        start: Start,
+        causality: Causality,
+        variability: Variability,
+    ) -> Self {
+        Variable::new("", unit, "", start).causality(causality, variability)
+    }
+
+    /// The variable with its name and description.
+    pub const fn named(mut self, name: &'static str, description: &'static str) -> Self {
+        self.name = name;
+        self.description = description;
+        self
     }
 
     /// A fixed Real parameter.
@@ -618,27 +646,4 @@ pub(crate) fn fnv1a64(bytes: &[u8], seed: u64) -> u64 {
     bytes.iter().fold(seed, |h, &b| {
         (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3)
     })
-}
-
-/// Declares a model's variables once: an enum whose discriminants are the value references,
-/// and the matching `VARIABLES` table.
-#[macro_export]
-macro_rules! model_variables {
-    ($(#[$meta:meta])* $vis:vis enum $name:ident { $($(#[$vmeta:meta])* $var:ident = $def:expr,)* }) => {
-        $(#[$meta])*
-        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-        #[repr(u32)]
-        $vis enum $name { $($(#[$vmeta])* $var,)* }
-
-        impl $name {
-            /// The variables; the value reference of each is its position here.
-            pub const VARIABLES: &'static [$crate::fmi::Variable] = &[$($def,)*];
-        }
-
-        impl From<$name> for u32 {
-            fn from(v: $name) -> u32 {
-                v as u32
-            }
-        }
-    };
 }

@@ -9,6 +9,7 @@
 
 pub mod api;
 pub mod blob;
+pub mod declare;
 pub mod description;
 mod export;
 pub mod ffi;
@@ -17,6 +18,7 @@ pub mod log;
 pub mod model;
 pub mod values;
 
+pub use declare::{Group, Slot};
 pub use description::{Causality, ModelInfo, Start, Variability, Variable};
 pub use instance::{Instance, Mode};
 pub use log::Log;

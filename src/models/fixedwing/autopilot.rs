@@ -32,46 +32,8 @@ pub fn saturate(command: f64, lo: f64, hi: f64) -> (f64, f64) {
     }
 }
 
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Gains {
-    /// Elevator per g of load-factor error (rad/g), its integral (rad/(g·s)), and the
-    /// pitch-rate damper (rad per rad/s).
-    pub nz_kp: f64,
-    pub nz_ki: f64,
-    pub pitch_damping: f64,
-    /// Roll-rate command per rad of bank error (1/s), its limit (rad/s), aileron per rad/s of
-    /// roll-rate error.
-    pub bank_gain: f64,
-    pub roll_rate_limit: f64,
-    pub roll_rate_kp: f64,
-    /// Rudder per rad of sideslip, per rad/s of washed-out yaw rate, washout time constant s.
-    pub beta_kp: f64,
-    pub yaw_damping: f64,
-    pub yaw_washout: f64,
-    /// Throttle per m/s of airspeed error and its integral (1/(m/s·s)).
-    pub speed_kp: f64,
-    pub speed_ki: f64,
-    /// Surface limits (rad): commands beyond them are clipped here, with anti-windup.
-    pub elevator_limit: f64,
-    pub aileron_limit: f64,
-    pub rudder_limit: f64,
-}
-
-/// What the autopilot measures and is told.
-#[derive(Clone, Copy, Debug, Default)]
-pub struct Inputs {
-    pub nz_cmd: f64,
-    pub bank_error: f64,
-    pub vt_cmd: f64,
-    pub nz: f64,
-    pub vt: f64,
-    pub beta: f64,
-    pub p: f64,
-    pub q: f64,
-    pub r: f64,
-    pub trim_throttle: f64,
-    pub trim_elevator: f64,
-}
+// The gains and the inputs are declared with the FMU's variables (names, units, defaults).
+pub use super::autopilot_fmu::{Gains, Inputs};
 
 /// The controller's memory.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

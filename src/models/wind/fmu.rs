@@ -7,51 +7,79 @@ use std::f64::consts::TAU;
 
 use super::{Gust, Step, WindField};
 use crate::fmi::blob::{Reader, Writer};
-use crate::fmi::{Log, Model, ModelInfo, Values, Variable};
-use crate::model_variables;
+use crate::fmi::{Log, Model, ModelInfo, Values};
+use crate::{model_variables, variables};
 
 const INF: f64 = f64::INFINITY;
 
+variables! {
+    /// The wind field's parameters.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Parameters {
+        /// Constant wind speed
+        mean_speed: f64 = parameter("m/s", 0.0).range(0.0, INF),
+        /// Direction the constant wind blows from (0 north, pi/2 east)
+        mean_from: f64 = parameter("rad", 0.0).range(-TAU, TAU),
+        /// Time of the step wind: on from this time
+        step_time: f64 = parameter("s", 0.0),
+        /// Speed of the step wind (0: no step)
+        step_speed: f64 = parameter("m/s", 0.0).range(0.0, INF),
+        /// Direction the step wind blows from (0 north, pi/2 east)
+        step_from: f64 = parameter("rad", 0.0).range(-TAU, TAU),
+        /// Start time of the 1-cosine gust
+        gust_start: f64 = parameter("s", 0.0),
+        /// Duration of the 1-cosine gust (0: no gust)
+        gust_length: f64 = parameter("s", 0.0).range(0.0, INF),
+        /// Horizontal peak speed of the gust, reached at mid-gust
+        gust_amplitude: f64 = parameter("m/s", 0.0).range(0.0, INF),
+        /// Direction the horizontal gust blows from (0 north, pi/2 east)
+        gust_from: f64 = parameter("rad", 0.0).range(-TAU, TAU),
+        /// Vertical peak speed of the gust, positive down (a downdraft)
+        gust_down: f64 = parameter("m/s", 0.0),
+    }
+
+    /// The wind at the communication point.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Outputs {
+        /// Velocity of the air mass over the ground, north (a wind from the north is negative)
+        wind_n: f64 = output("m/s"),
+        /// Velocity of the air mass over the ground, east (a wind from the east is negative)
+        wind_e: f64 = output("m/s"),
+        /// Velocity of the air mass over the ground, down
+        wind_d: f64 = output("m/s"),
+    }
+}
+
 model_variables! {
-    pub enum V {
-        MeanSpeed = Variable::parameter("mean_speed", "m/s", 0.0, "Constant wind speed").range(0.0, INF),
-        MeanFrom = Variable::parameter("mean_from", "rad", 0.0, "Direction the constant wind blows from (0 north, pi/2 east)").range(-TAU, TAU),
-        StepTime = Variable::parameter("step_time", "s", 0.0, "Time of the step wind: on from this time"),
-        StepSpeed = Variable::parameter("step_speed", "m/s", 0.0, "Speed of the step wind (0: no step)").range(0.0, INF),
-        StepFrom = Variable::parameter("step_from", "rad", 0.0, "Direction the step wind blows from (0 north, pi/2 east)").range(-TAU, TAU),
-        GustStart = Variable::parameter("gust_start", "s", 0.0, "Start time of the 1-cosine gust"),
-        GustLength = Variable::parameter("gust_length", "s", 0.0, "Duration of the 1-cosine gust (0: no gust)").range(0.0, INF),
-        GustAmplitude = Variable::parameter("gust_amplitude", "m/s", 0.0, "Horizontal peak speed of the gust, reached at mid-gust").range(0.0, INF),
-        GustFrom = Variable::parameter("gust_from", "rad", 0.0, "Direction the horizontal gust blows from (0 north, pi/2 east)").range(-TAU, TAU),
-        GustDown = Variable::parameter("gust_down", "m/s", 0.0, "Vertical peak speed of the gust, positive down (a downdraft)"),
-        WindN = Variable::output("wind_n", "m/s", "Velocity of the air mass over the ground, north (a wind from the north is negative)"),
-        WindE = Variable::output("wind_e", "m/s", "Velocity of the air mass over the ground, east (a wind from the east is negative)"),
-        WindD = Variable::output("wind_d", "m/s", "Velocity of the air mass over the ground, down"),
+    /// Wind's variables, in value-reference order.
+    pub const VARIABLES: Variables {
+        parameters: Parameters,
+        outputs: Outputs,
     }
 }
 
 pub static INFO: ModelInfo = ModelInfo::new(
     "Wind",
     "Wind for the plants' wind inputs (NED velocity of the air mass): a constant mean wind, a step wind and a 1-cosine gust",
-    V::VARIABLES,
+    Variables::ALL,
     (0.0, 60.0, 0.01),
 );
 
-fn field(values: &Values) -> WindField {
+fn field(p: &Parameters) -> WindField {
     WindField {
-        mean_speed: values.real(V::MeanSpeed),
-        mean_from: values.real(V::MeanFrom),
+        mean_speed: p.mean_speed,
+        mean_from: p.mean_from,
         step: Step {
-            time: values.real(V::StepTime),
-            speed: values.real(V::StepSpeed),
-            from: values.real(V::StepFrom),
+            time: p.step_time,
+            speed: p.step_speed,
+            from: p.step_from,
         },
         gust: Gust {
-            start: values.real(V::GustStart),
-            length: values.real(V::GustLength),
-            amplitude: values.real(V::GustAmplitude),
-            from: values.real(V::GustFrom),
-            down: values.real(V::GustDown),
+            start: p.gust_start,
+            length: p.gust_length,
+            amplitude: p.gust_amplitude,
+            from: p.gust_from,
+            down: p.gust_down,
         },
     }
 }
@@ -65,9 +93,12 @@ impl Wind {
     fn write_outputs(&self, t: f64, values: &mut Values) {
         // + 0.0 turns the -0.0 of a calm wind from the north into 0.0.
         let w = self.field.at(t).add_scalar(0.0);
-        values.set_real(V::WindN, w.x);
-        values.set_real(V::WindE, w.y);
-        values.set_real(V::WindD, w.z);
+        let outputs = Outputs {
+            wind_n: w.x,
+            wind_e: w.y,
+            wind_d: w.z,
+        };
+        VARIABLES.outputs.write(values, &outputs);
     }
 }
 
@@ -78,12 +109,12 @@ impl Model for Wind {
 
     fn new() -> Self {
         Wind {
-            field: field(&Values::start(V::VARIABLES)),
+            field: field(&VARIABLES.parameters.read(&Values::start(Variables::ALL))),
         }
     }
 
     fn initialize(&mut self, time: f64, values: &mut Values, _log: &Log) -> Result<(), String> {
-        self.field = field(values);
+        self.field = field(&VARIABLES.parameters.read(values));
         self.write_outputs(time, values);
         Ok(())
     }
@@ -97,7 +128,7 @@ impl Model for Wind {
     fn save(&self, _out: &mut Writer) {}
 
     fn load(&mut self, _input: &mut Reader, values: &Values) -> Result<(), String> {
-        self.field = field(values);
+        self.field = field(&VARIABLES.parameters.read(values));
         Ok(())
     }
 }
@@ -108,22 +139,27 @@ mod tests {
 
     #[test]
     fn the_defaults_are_calm() {
-        let mut values = Values::start(V::VARIABLES);
+        let mut values = Values::start(Variables::ALL);
         let mut wind = Wind::new();
         wind.initialize(0.0, &mut values, &Log::silent()).unwrap();
         for k in 0..1000 {
             wind.do_step(k as f64 * 0.1, 0.1, &mut values).unwrap();
-            for v in [V::WindN, V::WindE, V::WindD] {
-                assert_eq!(values.real(v), 0.0);
-            }
+            assert_eq!(
+                VARIABLES.outputs.read(&values),
+                Outputs {
+                    wind_n: 0.0,
+                    wind_e: 0.0,
+                    wind_d: 0.0
+                }
+            );
         }
     }
 
     #[test]
     fn the_output_after_a_step_is_the_wind_at_its_end() {
-        let mut values = Values::start(V::VARIABLES);
-        values.set_real(V::StepTime, 20.0);
-        values.set_real(V::StepSpeed, 30.0);
+        let mut values = Values::start(Variables::ALL);
+        values.set_real(VARIABLES.parameters.vr(Parameters::step_time), 20.0);
+        values.set_real(VARIABLES.parameters.vr(Parameters::step_speed), 30.0);
         let mut wind = Wind::new();
         wind.initialize(0.0, &mut values, &Log::silent()).unwrap();
         let h = 0.01;
@@ -131,23 +167,26 @@ mod tests {
             wind.do_step(k as f64 * h, h, &mut values).unwrap();
             let expected = if k + 1 >= 2000 { -30.0 } else { 0.0 };
             assert_eq!(
-                values.real(V::WindN),
+                VARIABLES.outputs.read(&values).wind_n,
                 expected,
                 "after the step from t = {}",
                 k as f64 * h
             );
-            assert_eq!(values.real(V::WindE), 0.0);
+            assert_eq!(VARIABLES.outputs.read(&values).wind_e, 0.0);
         }
     }
 
     #[test]
     fn a_step_at_the_start_is_on_at_initialization() {
-        let mut values = Values::start(V::VARIABLES);
-        values.set_real(V::StepSpeed, 10.0);
-        values.set_real(V::StepFrom, std::f64::consts::FRAC_PI_2);
+        let mut values = Values::start(Variables::ALL);
+        values.set_real(VARIABLES.parameters.vr(Parameters::step_speed), 10.0);
+        values.set_real(
+            VARIABLES.parameters.vr(Parameters::step_from),
+            std::f64::consts::FRAC_PI_2,
+        );
         let mut wind = Wind::new();
         wind.initialize(0.0, &mut values, &Log::silent()).unwrap();
-        assert!((values.real(V::WindE) + 10.0).abs() < 1e-12);
-        assert!(values.real(V::WindN).abs() < 1e-12);
+        assert!((VARIABLES.outputs.read(&values).wind_e + 10.0).abs() < 1e-12);
+        assert!(VARIABLES.outputs.read(&values).wind_n.abs() < 1e-12);
     }
 }
