@@ -3,7 +3,9 @@
 //! - [`fmi`]: the one FMI 2.0 layer, generic over [`fmi::Model`].
 //! - [`math`]: integrators, table look-ups, attitude helpers.
 //! - [`models`]: one folder per aircraft or block; physics as pure functions.
+//! - [`xml`]: the XML writer of the model descriptions and the systems.
 
 pub mod fmi;
 pub mod math;
 pub mod models;
+pub mod xml;

@@ -4,7 +4,7 @@
 //! in the `.fmu`, the GUID and the layer's checks of every get and set all come from that one
 //! list, so the description and the code cannot disagree.
 
-use std::fmt::Write;
+use crate::xml::{Attributes, XmlWriter};
 
 pub use super::declare::BaseType;
 
@@ -445,82 +445,92 @@ impl ModelInfo {
     }
 
     fn xml_with_guid(&self, guid: &str) -> String {
-        let mut x = String::new();
-        let _ = self.write_xml(&mut x, guid);
-        x
-    }
-
-    fn write_xml(&self, x: &mut String, guid: &str) -> std::fmt::Result {
-        writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#)?;
-        writeln!(
-            x,
-            r#"<fmiModelDescription fmiVersion="2.0" modelName="{id}" guid="{guid}" description="{d}" version="{v}" generationTool="flightfmu {v}" variableNamingConvention="flat" numberOfEventIndicators="0">"#,
-            id = self.identifier,
-            d = escape(self.description),
-            v = env!("CARGO_PKG_VERSION"),
-        )?;
-        writeln!(
-            x,
-            r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
-            self.identifier
-        )?;
-        self.write_units(x)?;
-        writeln!(x, "  <LogCategories>")?;
+        let mut x = XmlWriter::new();
+        let version = env!("CARGO_PKG_VERSION");
+        x.start(
+            "fmiModelDescription",
+            Attributes::new()
+                .with("fmiVersion", "2.0")
+                .with("modelName", self.identifier)
+                .with("guid", guid)
+                .with("description", self.description)
+                .with("version", version)
+                .with("generationTool", format!("flightfmu {version}"))
+                .with("variableNamingConvention", "flat")
+                .with("numberOfEventIndicators", 0),
+        );
+        x.empty(
+            "CoSimulation",
+            Attributes::new()
+                .with("modelIdentifier", self.identifier)
+                .with("needsExecutionTool", false)
+                .with("canHandleVariableCommunicationStepSize", true)
+                .with("canInterpolateInputs", false)
+                .with("maxOutputDerivativeOrder", 0)
+                .with("canRunAsynchronuously", false)
+                .with("canBeInstantiatedOnlyOncePerProcess", false)
+                .with("canNotUseMemoryManagementFunctions", true)
+                .with("canGetAndSetFMUstate", true)
+                .with("canSerializeFMUstate", true)
+                .with("providesDirectionalDerivative", false),
+        );
+        self.write_units(&mut x);
+        x.start("LogCategories", Attributes::new());
         for (name, description) in LOG_CATEGORIES {
-            writeln!(
-                x,
-                r#"    <Category name="{name}" description="{}"/>"#,
-                escape(description)
-            )?;
+            x.empty(
+                "Category",
+                Attributes::new()
+                    .with("name", name)
+                    .with("description", description),
+            );
         }
-        writeln!(x, "  </LogCategories>")?;
-        writeln!(
-            x,
-            r#"  <DefaultExperiment startTime="{}" stopTime="{}" stepSize="{}"/>"#,
-            self.start_time, self.stop_time, self.step_size
-        )?;
-        writeln!(x, "  <ModelVariables>")?;
+        x.end();
+        x.empty(
+            "DefaultExperiment",
+            Attributes::new()
+                .with("startTime", self.start_time)
+                .with("stopTime", self.stop_time)
+                .with("stepSize", self.step_size),
+        );
+        x.start("ModelVariables", Attributes::new());
         for (i, v) in self.variables.iter().enumerate() {
-            write_variable(x, i, v)?;
+            write_variable(&mut x, i, v);
         }
-        writeln!(x, "  </ModelVariables>")?;
-        self.write_structure(x)?;
-        writeln!(x, "</fmiModelDescription>")
+        x.end();
+        self.write_structure(&mut x);
+        x.end();
+        x.finish()
     }
 
-    fn write_units(&self, x: &mut String) -> std::fmt::Result {
-        writeln!(x, "  <UnitDefinitions>")?;
+    fn write_units(&self, x: &mut XmlWriter) {
+        x.start("UnitDefinitions", Attributes::new());
         for u in UNITS
             .iter()
             .filter(|u| self.variables.iter().any(|v| v.unit == u.name))
         {
-            writeln!(x, r#"    <Unit name="{}">"#, escape(u.name))?;
-            let exponents: String = u
+            x.start("Unit", Attributes::new().with("name", u.name));
+            let exponents = u
                 .base
                 .iter()
-                .map(|(b, e)| format!(r#" {b}="{e}""#))
-                .collect();
-            let factor = if u.factor != 1.0 {
-                format!(r#" factor="{}""#, u.factor)
-            } else {
-                String::new()
-            };
-            writeln!(x, "      <BaseUnit{exponents}{factor}/>")?;
+                .fold(Attributes::new(), |a, (b, e)| a.with(b, e));
+            x.empty(
+                "BaseUnit",
+                exponents.with_some("factor", (u.factor != 1.0).then_some(u.factor)),
+            );
             if let Some((name, factor)) = u.display {
-                writeln!(
-                    x,
-                    r#"      <DisplayUnit name="{}" factor="{factor}"/>"#,
-                    escape(name)
-                )?;
+                x.empty(
+                    "DisplayUnit",
+                    Attributes::new().with("name", name).with("factor", factor),
+                );
             }
-            writeln!(x, "    </Unit>")?;
+            x.end();
         }
-        writeln!(x, "  </UnitDefinitions>")
+        x.end();
     }
 
-    fn write_structure(&self, x: &mut String) -> std::fmt::Result {
-        writeln!(x, "  <ModelStructure>")?;
-        writeln!(x, "    <Outputs>")?;
+    fn write_structure(&self, x: &mut XmlWriter) {
+        x.start("ModelStructure", Attributes::new());
+        x.start("Outputs", Attributes::new());
         for (i, v) in self
             .variables
             .iter()
@@ -539,15 +549,15 @@ impl ModelInfo {
                     .to_string()
                 })
                 .collect();
-            writeln!(
-                x,
-                r#"      <Unknown index="{}" dependencies="{}"/>"#,
-                i + 1,
-                deps.join(" ")
-            )?;
+            x.empty(
+                "Unknown",
+                Attributes::new()
+                    .with("index", i + 1)
+                    .with("dependencies", deps.join(" ")),
+            );
         }
-        writeln!(x, "    </Outputs>")?;
-        writeln!(x, "    <InitialUnknowns>")?;
+        x.end();
+        x.start("InitialUnknowns", Attributes::new());
         // Outputs and calculated parameters are computed at initialization from the knowns
         // of initialization mode (FMI 2.0 section 2.2.8): the inputs and the variables with
         // initial="exact", here every parameter. Each depends on all of them.
@@ -556,16 +566,31 @@ impl ModelInfo {
             .map(|(i, _)| (i + 1).to_string())
             .collect();
         let inputs = knowns.join(" ");
-        let computed = |v: &&Variable| matches!(v.causality, Causality::Output | Causality::CalculatedParameter);
-        for (i, _) in self.variables.iter().enumerate().filter(|(_, v)| computed(v)) {
-            writeln!(x, r#"      <Unknown index="{}" dependencies="{inputs}"/>"#, i + 1)?;
+        let computed = |v: &&Variable| {
+            matches!(
+                v.causality,
+                Causality::Output | Causality::CalculatedParameter
+            )
+        };
+        for (i, _) in self
+            .variables
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| computed(v))
+        {
+            x.empty(
+                "Unknown",
+                Attributes::new()
+                    .with("index", i + 1)
+                    .with("dependencies", &inputs),
+            );
         }
-        writeln!(x, "    </InitialUnknowns>")?;
-        writeln!(x, "  </ModelStructure>")
+        x.end();
+        x.end();
     }
 }
 
-fn write_variable(x: &mut String, vr: usize, v: &Variable) -> std::fmt::Result {
+fn write_variable(x: &mut XmlWriter, vr: usize, v: &Variable) {
     let causality = match v.causality {
         Causality::Parameter => "parameter",
         Causality::CalculatedParameter => "calculatedParameter",
@@ -580,51 +605,37 @@ fn write_variable(x: &mut String, vr: usize, v: &Variable) -> std::fmt::Result {
         Variability::Discrete => "discrete",
         Variability::Continuous => "continuous",
     };
-    let initial = v
-        .initial()
-        .map(|i| format!(r#" initial="{i}""#))
-        .unwrap_or_default();
-    writeln!(
-        x,
-        r#"    <ScalarVariable name="{}" valueReference="{vr}" description="{}" causality="{causality}" variability="{variability}"{initial}>"#,
-        escape(v.name),
-        escape(v.description)
-    )?;
-    let mut attributes = String::new();
-    if !v.unit.is_empty() {
-        let _ = write!(attributes, r#" unit="{}""#, escape(v.unit));
-        if let Some((display, _)) = unit(v.unit).and_then(|u| u.display) {
-            let _ = write!(attributes, r#" displayUnit="{}""#, escape(display));
-        }
-    }
-    if v.min.is_finite() {
-        let _ = write!(attributes, r#" min="{}""#, v.min);
-    }
-    if v.max.is_finite() {
-        let _ = write!(attributes, r#" max="{}""#, v.max);
-    }
-    if v.has_start() {
-        let start = match v.start {
-            Start::Real(r) => format!("{r}"),
-            Start::Integer(i) => format!("{i}"),
-            Start::Boolean(b) => format!("{b}"),
-            Start::String(s) => escape(s),
-        };
-        let _ = write!(attributes, r#" start="{start}""#);
-    }
-    writeln!(x, "      <{}{attributes}/>", v.start.type_name())?;
-    writeln!(x, "    </ScalarVariable>")
-}
-
-fn escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-        // Attribute values: a parser turns a raw line break or tab into a space.
-        .replace('\n', "&#10;")
-        .replace('\r', "&#13;")
-        .replace('\t', "&#9;")
+    x.start(
+        "ScalarVariable",
+        Attributes::new()
+            .with("name", v.name)
+            .with("valueReference", vr)
+            .with("description", v.description)
+            .with("causality", causality)
+            .with("variability", variability)
+            .with_some("initial", v.initial()),
+    );
+    let unit_name = (!v.unit.is_empty()).then_some(v.unit);
+    let start = v.has_start().then(|| match v.start {
+        Start::Real(r) => format!("{r}"),
+        Start::Integer(i) => format!("{i}"),
+        Start::Boolean(b) => format!("{b}"),
+        Start::String(s) => s.to_string(),
+    });
+    let display_unit = unit_name
+        .and_then(unit)
+        .and_then(|u| u.display)
+        .map(|(name, _)| name);
+    x.empty(
+        v.start.type_name(),
+        Attributes::new()
+            .with_some("unit", unit_name)
+            .with_some("displayUnit", display_unit)
+            .with_some("min", v.min.is_finite().then_some(v.min))
+            .with_some("max", v.max.is_finite().then_some(v.max))
+            .with_some("start", start),
+    );
+    x.end();
 }
 
 /// A GUID in the usual `{8-4-4-4-12}` form from two FNV-1a hashes of the text.
