@@ -17,9 +17,10 @@ import numpy as np
 import pytest
 from conftest import ROOT, dist
 from fmpy import read_model_description
+from fmpy.fmi1 import FMICallException
 from lxml import etree
 
-import flightfmu.runner as runner_module
+import flightfmu.runner.component as component_module
 from flightfmu.runner import RunError, RunWarning, read_ssd, run, signal_flow_order
 
 SCHEMA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "schema", "ssp1.0")
@@ -391,13 +392,13 @@ class FakeSlave:
         for vr, value in zip(vrs, values):
             causality = self.causality.get((kind, vr))
             if causality not in ("parameter", "input") or (causality == "input" and self.state == "Instantiated"):
-                raise runner_module.FMICallException(function=f"fmi2Set{kind}", status=3)
+                raise FMICallException(function=f"fmi2Set{kind}", status=3)
             self.values[(kind, vr)] = value
 
     def _get(self, kind, vrs):
         outputs = self._outputs()
         if any((kind, vr) not in self.causality for vr in vrs):
-            raise runner_module.FMICallException(function=f"fmi2Get{kind}", status=3)
+            raise FMICallException(function=f"fmi2Get{kind}", status=3)
         return [outputs.get((kind, vr), self.values.get((kind, vr))) for vr in vrs]
 
     def setReal(self, vrs, values):
@@ -449,7 +450,7 @@ def test_variables_of_different_types_with_the_same_value_reference_are_kept_apa
         with zipfile.ZipFile(tmp_path / f"{name}.fmu", "w") as z:
             z.writestr("modelDescription.xml", _model_description(name, variables))
     (tmp_path / "SystemStructure.ssd").write_text(SSD_SAME_VRS)
-    monkeypatch.setattr(runner_module, "FMU2Slave", FakeSlave)
+    monkeypatch.setattr(component_module, "FMU2Slave", FakeSlave)
     for algorithm in ("gauss-seidel", "jacobi"):
         rows = run(str(tmp_path), step=0.1, algorithm=algorithm,
                    record=["Source.x", "Source.n", "Source.b", "Source.gain", "Sink.u", "Sink.y", "Sink.k", "Sink.d"])
@@ -500,7 +501,7 @@ def test_parameters_are_set_before_initialization_mode_and_inputs_in_it(tmp_path
     approx may be set, and an input has no initial; in initialization mode inputs may be set."""
     calls = []
 
-    class FMU2Recording(runner_module.FMU2Slave):  # fmpy finds the FMI functions by the "FMU2" name
+    class FMU2Recording(component_module.FMU2Slave):  # fmpy finds the FMI functions by the "FMU2" name
         def enterInitializationMode(self):
             calls.append((self.instanceName, "enter", ()))
             return super().enterInitializationMode()
@@ -512,7 +513,7 @@ def test_parameters_are_set_before_initialization_mode_and_inputs_in_it(tmp_path
     shutil.copy(dist("Wind.fmu"), tmp_path / "Wind.fmu")
     shutil.copy(dist("Sensors.fmu"), tmp_path / "Sensors.fmu")
     (tmp_path / "SystemStructure.ssd").write_text(SSD_INPUT_BINDING)
-    monkeypatch.setattr(runner_module, "FMU2Slave", FMU2Recording)
+    monkeypatch.setattr(component_module, "FMU2Slave", FMU2Recording)
     rows = run(str(tmp_path), step=0.5, overrides={"meter.alpha_true": 0.125, "gust.gust_down": 2.0},
                record=["meter.vt", "meter.alpha", "meter.h"])
     np.testing.assert_array_equal(rows["meter.vt"], 100.5)  # the bound input, plus the bound bias

@@ -1,0 +1,56 @@
+"""The command line: ``python -m flightfmu.runner SYSTEM.ssp [options]`` (``--help``)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import warnings
+
+from .errors import RunError, RunWarning
+from .master import ALGORITHMS
+from .recorder import write_csv
+from .simulation import run
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m flightfmu.runner",
+                                     description="Runs an SSP 1.0 system of FMI 2.0 Co-Simulation FMUs with fmpy "
+                                                 "(the master algorithm: the docstring of flightfmu.runner.master).")
+    parser.add_argument("ssp", help="the .ssp (or an unpacked SSP directory, or an .ssd)")
+    parser.add_argument("--start", type=float, help="start time, s (default: the SSD's, else 0)")
+    parser.add_argument("--stop", type=float, help="stop time, s (default: the SSD's)")
+    parser.add_argument("--step", type=float, help="communication step size, s (default: the SSD's)")
+    parser.add_argument("--algorithm", choices=ALGORITHMS, default="gauss-seidel", help="master algorithm")
+    parser.add_argument("--set", action="append", default=[], metavar="COMP.VAR=VALUE",
+                        help="a parameter or input start value, after the SSD's bindings (repeatable)")
+    parser.add_argument("--record", metavar="COMP.VAR,...",
+                        help="record only these variables (default: every output of every component)")
+    parser.add_argument("--out", help="write the results to this CSV file")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar")
+    args = parser.parse_args(argv)
+    record = [r.strip() for r in args.record.split(",") if r.strip()] if args.record else None
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", RunWarning)  # the runner reports each message once
+        try:
+            rows, error = run(args.ssp, stop=args.stop, step=args.step, algorithm=args.algorithm, overrides=args.set,
+                              record=record, start=args.start, progress=not args.quiet), None
+        except RunError as e:
+            rows, error = None, e
+    for w in caught:
+        if issubclass(w.category, RunWarning):
+            print(f"warning: {w.message}", file=sys.stderr)
+        else:
+            sys.stderr.write(warnings.formatwarning(w.message, w.category, w.filename, w.lineno, w.line))
+    if error is not None:
+        print(f"error: {error}", file=sys.stderr)
+        if error.results is None:
+            return 2
+        if args.out and len(error.results):
+            write_csv(error.results, args.out)
+            print(f"the {len(error.results)} rows computed before the error are in {args.out}", file=sys.stderr)
+        return 1
+    if args.out:
+        write_csv(rows, args.out)
+        if not args.quiet:
+            print(f"{len(rows)} rows, {len(rows.dtype.names) - 1} variables -> {args.out}", file=sys.stderr)
+    return 0

@@ -1,0 +1,174 @@
+"""One FMU instance of a system: its model description, its logger's messages, typed gets and
+sets, and every FMI call turned into a RunError (failure) or RunWarning (fmi2Warning)."""
+
+from __future__ import annotations
+
+import os
+import warnings
+from typing import Any
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions
+
+from .errors import RunError, RunWarning, with_article
+from .ssd import ComponentSpec, parse_value
+
+STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
+
+
+class Component:
+    """One FMU instance with its logger, and the value references it exchanges."""
+
+    def __init__(self, spec: ComponentSpec, unzip_dir: str):
+        self.name = spec.name
+        if not os.path.isfile(spec.source):
+            raise RunError(f"component {self.name}: {spec.source} does not exist")
+        try:
+            self.md = read_model_description(spec.source, validate=False)
+        except Exception as e:
+            raise RunError(f"component {self.name}: cannot read the model description of {spec.source}: {e}") from None
+        if not (self.md.fmiVersion or "").startswith("2.") or self.md.coSimulation is None:
+            raise RunError(f"component {self.name}: {os.path.basename(spec.source)} is FMI {self.md.fmiVersion}"
+                           f"{'' if self.md.coSimulation else ' without Co-Simulation'}; the runner runs FMI 2.0 Co-Simulation FMUs")
+        self.variables = {v.name: v for v in self.md.modelVariables}
+        self.units = {u.name: u for u in self.md.unitDefinitions}
+        self.messages: list[str] = []
+        self.new_warnings: list[str] = []  # fmi2Warning messages not yet reported
+        self.warned: dict[str, int] = {}  # every fmi2Warning message reported: how often it came
+        self.unzip_dir = extract(spec.source, unzip_dir)
+        self.fmu: FMU2Slave | None = None
+        self.time = 0.0
+        # Filled by the master: what this component reads from its sources.
+        self.inputs: dict[str, list] = {}
+
+    def variable(self, name: str, what: str):
+        v = self.variables.get(name)
+        if v is None:
+            raise RunError(f"{what}: {self.name} ({self.md.modelName}) has no variable {name}")
+        return v
+
+    def unit(self, v) -> str | None:
+        return v.unit or (v.declaredType.unit if v.declaredType is not None else None)
+
+    def log(self, status: int, category: bytes | None, message: bytes | None):
+        text = message.decode("utf-8", "replace") if message else ""
+        label = STATUS[status] if 0 <= status < len(STATUS) else str(status)
+        self.messages.append(f"[{label}] {category.decode('utf-8', 'replace') if category else ''}: {text}")
+        if status == 1:  # fmi2Warning
+            self.new_warnings.append(text)
+
+    def instantiate(self, callbacks: fmi2CallbackFunctions):
+        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzip_dir,
+                             modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=self.name)
+        self.call("fmi2Instantiate", lambda: self.fmu.instantiate(callbacks=callbacks))
+
+    def call(self, function: str, f):
+        """Calls the FMU; a failure becomes a RunError with what the FMU logged, a warning it
+        logged during a call that succeeds a RunWarning."""
+        before = len(self.messages)
+        self.new_warnings.clear()
+        try:
+            result = f()
+        except FMICallException as e:
+            self.new_warnings.clear()  # they are in the error's text
+            status = STATUS[e.status] if 0 <= e.status < len(STATUS) else str(e.status)
+            raise self.error(f"{function} returned {status}", before) from None
+        except Exception as e:
+            self.new_warnings.clear()
+            raise self.error(f"{function} failed: {e}", before) from None
+        if self.new_warnings:
+            self.report_warnings(function)
+        return result
+
+    def report_warnings(self, function: str):
+        """A RunWarning for each fmi2Warning message logged by the last call, the first time it
+        comes (`warned` counts the repetitions, for :meth:`report_repetitions`)."""
+        for text in self.new_warnings:
+            self.warned[text] = self.warned.get(text, 0) + 1
+            if self.warned[text] == 1:
+                warnings.warn(RunWarning(f"{self.name}: {text} (fmi2Warning in {function} at t = {self.time:.6g} s)"))
+        self.new_warnings.clear()
+
+    def report_repetitions(self):
+        for text, count in self.warned.items():
+            if count > 1:
+                warnings.warn(RunWarning(f"{self.name}: {text} (fmi2Warning, {count} times in all)"))
+
+    def error(self, what: str, since: int = 0) -> RunError:
+        logged = [m for m in self.messages[since:] if not m.startswith("[OK]")] or self.messages[since:]
+        text = f"{self.name}: {what} at t = {self.time:.6g} s"
+        if logged:
+            text += "; the FMU logged:\n  " + "\n  ".join(logged)
+        return RunError(text)
+
+    def set_values(self, by_type: dict[str, tuple[list[int], list]]):
+        for kind, (vrs, values) in by_type.items():
+            if not vrs:
+                continue
+            if kind == "Real":
+                self.call("fmi2SetReal", lambda: self.fmu.setReal(vrs, values))
+            elif kind in ("Integer", "Enumeration"):
+                self.call("fmi2SetInteger", lambda: self.fmu.setInteger(vrs, values))
+            elif kind == "Boolean":
+                self.call("fmi2SetBoolean", lambda: self.fmu.setBoolean(vrs, values))
+            else:
+                self.call("fmi2SetString", lambda: self.fmu.setString(vrs, [str(v) for v in values]))
+
+    def get_values(self, kind: str, vrs: list[int]) -> list:
+        if not vrs:
+            return []
+        if kind == "Real":
+            return self.call("fmi2GetReal", lambda: self.fmu.getReal(vrs))
+        if kind in ("Integer", "Enumeration"):
+            return self.call("fmi2GetInteger", lambda: self.fmu.getInteger(vrs))
+        if kind == "Boolean":
+            return self.call("fmi2GetBoolean", lambda: self.fmu.getBoolean(vrs))
+        return [s.decode("utf-8") if isinstance(s, bytes) else s
+                for s in self.call("fmi2GetString", lambda: self.fmu.getString(vrs))]
+
+    def free(self):
+        if self.fmu is None:
+            return
+        try:
+            if self.fmu.component is not None:
+                self.fmu.freeInstance()  # frees the library too
+            else:
+                self.fmu.freeLibrary()
+        except Exception:
+            pass
+        self.fmu = None
+
+
+def typed(v, value: Any, what: str) -> Any:
+    """`value` (text from the command line, or a Python value) as the variable's type."""
+    kind = v.type
+    if isinstance(value, str) and kind != "String":
+        return parse_value(kind, value, what)
+    try:
+        if kind == "Real":
+            if isinstance(value, bool):
+                raise TypeError
+            return float(value)
+        if kind in ("Integer", "Enumeration"):
+            if isinstance(value, bool) or int(value) != value:
+                raise TypeError
+            return int(value)
+        if kind == "Boolean":
+            if isinstance(value, (bool, np.bool_)) or value in (0, 1):
+                return bool(value)
+            raise TypeError
+        return str(value)
+    except (TypeError, ValueError):
+        raise RunError(f"{what}: {value!r} is not {with_article(kind)}") from None
+
+
+def base_type(v) -> str:
+    """How a variable is exchanged: an Enumeration as an Integer."""
+    return "Integer" if v.type == "Enumeration" else v.type
+
+
+def base_unit(unit) -> tuple:
+    b = unit.baseUnit
+    return (b.kg, b.m, b.s, b.A, b.K, b.mol, b.cd, b.rad) if b is not None else None

@@ -1,0 +1,327 @@
+"""The master: the components wired by their connections, put in order, and stepped.
+
+Order. The components are put in signal-flow order: a topological order of the graph with an
+edge A → B for every connection from a variable of A to an input of B (a component's
+connection to itself makes no edge); among the components that are ready, the one first in
+the SSD goes first. When none is ready, the remaining components hold a cycle, and it is
+broken at the first remaining component in the SSD that lies on a cycle of the remaining
+components (it is reachable from itself along their edges; a component merely fed by a cycle
+is not): it goes next, and its inputs from components after it get their values from the
+previous communication point.
+
+Setup, for every component: ``fmi2Instantiate``, ``fmi2SetupExperiment(start, stop)``, then
+the values of its parameters: the SSD's bindings (those of the component, then those of the
+system, each in document order, so that a later and a higher-level binding wins), then the
+``--set`` overrides, each typed by the FMU's model description (Real, Integer, Enumeration,
+Boolean, String). These are set before ``fmi2EnterInitializationMode``, as SSP prescribes (a
+start value with ``initial="approx"`` may only be set then). Then every component enters
+initialization mode (``fmi2EnterInitializationMode``) and gets the bound and ``--set`` values
+of its inputs, in the same order: FMI 2.0 (section 4.2.4) lets an input be set in
+initialization mode, not before, since an input has no ``initial`` attribute.
+
+Initialization, for every component in order: its connected inputs are set to the current
+values of their sources (over a bound or ``--set`` value of the same input), then it leaves
+initialization mode (``fmi2ExitInitializationMode``). A source earlier in the order has left
+initialization mode already, so what is set are its initial outputs; a source later in the
+order (a broken cycle), and a component feeding itself, is still in initialization mode and
+gives what it computes from the values set so far. The first row of the results, at the start
+time, is read after all have left initialization mode.
+
+Communication steps, from t_k = start + k·h to t_k+1 (the last one shortened to end at stop):
+
+- ``gauss-seidel`` (the default): for every component in order, its connected inputs are set
+  to the latest outputs of their sources (at t_k+1 from the components before it in the order,
+  which have stepped already; at t_k from itself and from components after it), then
+  ``fmi2DoStep(t_k, h)``.
+- ``jacobi``: first every connected input of every component is set to its source's output at
+  t_k; then every component does ``fmi2DoStep(t_k, h)``.
+
+After the step the outputs of every component are read: the row at t_k+1. Each connection
+passes ``factor·x + offset`` of its ``ssc:LinearTransformation`` (default 1, 0), after a unit
+conversion when the two FMUs declare different units of the same dimension.
+
+Results: a structured array (and with ``--out`` a CSV) with ``time``, then a column
+``component.variable`` for every Real, Integer and Boolean output of every component in SSD
+order, or exactly the variables of ``--record`` (any causality).
+
+Errors: an FMU call that returns fmi2Discard, fmi2Error or fmi2Fatal stops the run with a
+:class:`RunError` naming the component, the call and the time, and carrying the messages the
+FMU logged (captured from its logger callback) and the rows computed so far; the command line
+prints it, writes those rows to ``--out``, and exits with status 1 (a ``--set`` value that
+the FMU refuses, e.g. one outside its valid range, is such an error). Mistakes found before
+any FMU is called (an SSP the runner cannot read, an unknown component or variable in a
+connection, ``--set`` or ``--record``, a value of the wrong type) are a RunError without
+results (exit status 2). What SSP says to ignore (a bound parameter the FMU does not have) is
+a :class:`RunWarning`, and so is a message an FMU logs with status fmi2Warning during a call
+that succeeds (named by the component, with the call and the time; a message that comes again
+is warned about once, and once more at the end of the run with how often it came). The command
+line prints the warnings to stderr when the run ends (``warning: ...``).
+
+Variables are told apart by their base type and value reference, (Real | Integer | Boolean |
+String, vr), an Enumeration counting as an Integer: FMI 2.0 (section 2.2.7) makes a value
+reference unique only within its base type.
+"""
+
+from __future__ import annotations
+
+import os
+import warnings
+from ctypes import byref
+from dataclasses import dataclass
+from typing import Any, Iterable
+
+from fmpy.fmi2 import (calloc, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions,
+                       fmi2CallbackLoggerTYPE, free)
+
+from .component import Component, base_type, base_unit, typed
+from .errors import RunError, RunWarning, with_article
+from .ssd import Connection, SystemSpec
+
+ALGORITHMS = ("gauss-seidel", "jacobi")
+
+
+def split_name(target: str, what: str) -> tuple[str, str]:
+    """"component.variable" as (component, variable)."""
+    component, _, variable = target.partition(".")
+    if not variable:
+        raise RunError(f"{what} {target}: write component.variable")
+    return component, variable
+
+
+@dataclass
+class Link:
+    """A connection, resolved: what to read where, and how to pass it on. `kind` is the base
+    type of both ends (an Enumeration an Integer): with the value reference, the key of a
+    variable (FMI 2.0 makes value references unique only per base type)."""
+    source: Component
+    source_vr: int
+    target_vr: int
+    kind: str
+    factor: float
+    offset: float
+
+    def value(self, latest: dict[tuple[str, int], Any]):
+        x = latest[(self.kind, self.source_vr)]
+        if self.kind == "Real" and (self.factor != 1.0 or self.offset != 0.0):
+            return self.factor * x + self.offset
+        return x
+
+
+def signal_flow_order(names: list[str], edges: Iterable[tuple[str, str]]) -> list[str]:
+    """A topological order of `names` under `edges` (source, target); ties are resolved by the
+    order of `names`, and a cycle is broken at the first remaining name that lies on a cycle of
+    the remaining names (see the module's docstring)."""
+    preds: dict[str, set] = {n: set() for n in names}
+    succs: dict[str, set] = {n: set() for n in names}
+    for a, b in edges:
+        if a != b:
+            preds[b].add(a)
+            succs[a].add(b)
+
+    def on_cycle(n: str, done: set) -> bool:
+        """Whether `n` is reachable from itself through names not yet `done`."""
+        seen, stack = set(), [m for m in succs[n] if m not in done]
+        while stack:
+            m = stack.pop()
+            if m == n:
+                return True
+            if m not in seen:
+                seen.add(m)
+                stack.extend(x for x in succs[m] if x not in done and x not in seen)
+        return False
+
+    order, done = [], set()
+    while len(order) < len(names):
+        ready = [n for n in names if n not in done and preds[n] <= done]
+        if ready:
+            n = ready[0]
+        else:
+            # Every remaining name has a remaining predecessor, so a cycle remains: break it at
+            # the first name on one (not at a name only downstream of it).
+            n = next(n for n in names if n not in done and on_cycle(n, done))
+        order.append(n)
+        done.add(n)
+    return order
+
+
+class Master:
+    def __init__(self, spec: SystemSpec, work_dir: str):
+        self.spec = spec
+        self.components: dict[str, Component] = {}
+        for c in spec.components:
+            self.components[c.name] = Component(c, os.path.join(work_dir, f"fmu-{len(self.components)}"))
+        self.callbacks = self._callbacks()
+        self.links: dict[str, list[Link]] = {n: [] for n in self.components}
+        driven = {}
+        for c in spec.connections:
+            self._link(c, driven)
+        self.order = [self.components[n] for n in signal_flow_order(
+            list(self.components), ((c.start[0], c.end[0]) for c in spec.connections))]
+        # The outputs of each component, read after every step (what links and rows use).
+        self.read: dict[str, dict[str, list]] = {}
+        for name, comp in self.components.items():
+            by_type: dict[str, list] = {}
+            for v in comp.md.modelVariables:
+                if v.causality == "output":
+                    by_type.setdefault(base_type(v), []).append(v.valueReference)
+            for link in (l for links in self.links.values() for l in links if l.source is comp):
+                vrs = by_type.setdefault(link.kind, [])
+                if link.source_vr not in vrs:
+                    vrs.append(link.source_vr)
+            self.read[name] = by_type
+        # The latest value of each variable read, by (base type, value reference).
+        self.latest: dict[str, dict[tuple[str, int], Any]] = {n: {} for n in self.components}
+
+    def _link(self, c: Connection, driven: dict):
+        what = f"connection {c.start[0]}.{c.start[1]} -> {c.end[0]}.{c.end[1]}"
+        for comp_name in (c.start[0], c.end[0]):
+            if comp_name not in self.components:
+                raise RunError(f"{what}: there is no component {comp_name}")
+        source, target = self.components[c.start[0]], self.components[c.end[0]]
+        sv, tv = source.variable(c.start[1], what), target.variable(c.end[1], what)
+        if sv.causality not in ("output", "calculatedParameter", "parameter"):
+            raise RunError(f"{what}: {c.start[0]}.{c.start[1]} is {with_article(sv.causality)}, not an output")
+        if tv.causality != "input":
+            raise RunError(f"{what}: {c.end[0]}.{c.end[1]} is {with_article(tv.causality)}, not an input")
+        kind = base_type(sv)
+        if kind != base_type(tv):
+            raise RunError(f"{what}: {with_article(sv.type)} cannot drive {with_article(tv.type)}")
+        factor, offset = c.factor, c.offset
+        if kind == "Real" and not c.suppress_unit_conversion:
+            su, tu = source.unit(sv), target.unit(tv)
+            if su and tu and su != tu:
+                a, b = source.units.get(su), target.units.get(tu)
+                if a is None or b is None or base_unit(a) is None or base_unit(a) != base_unit(b):
+                    raise RunError(f"{what}: unit {su} cannot be converted to {tu}")
+                # x in su → SI → tu, then the connection's own transformation.
+                fa, oa, fb, ob = a.baseUnit.factor, a.baseUnit.offset, b.baseUnit.factor, b.baseUnit.offset
+                factor, offset = factor * fa / fb, factor * (oa - ob) / fb + offset
+        elif kind != "Real" and (factor != 1.0 or offset != 0.0):
+            raise RunError(f"{what}: a linear transformation of {with_article(kind)}")
+        if (c.end[0], c.end[1]) in driven:
+            raise RunError(f"{what}: {c.end[0]}.{c.end[1]} is driven by another connection too")
+        driven[(c.end[0], c.end[1])] = c
+        self.links[target.name].append(Link(source, sv.valueReference, tv.valueReference, kind, factor, offset))
+
+    def _callbacks(self) -> fmi2CallbackFunctions:
+        """One logger for all the instances, which tells them apart by their instance name
+        (fmpy's C proxy, which formats the variadic arguments, keeps a single Python logger)."""
+        def log(environment, instance_name, status, category, message):
+            name = instance_name.decode("utf-8", "replace") if instance_name else ""
+            component = self.components.get(name)
+            if component is None:  # a name the FMU made up: keep it with every component
+                for component in self.components.values():
+                    component.log(status, category, (name + ": ").encode() + (message or b""))
+            else:
+                component.log(status, category, message)
+
+        callbacks = fmi2CallbackFunctions()
+        callbacks.logger = fmi2CallbackLoggerTYPE(log)
+        callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        try:
+            from fmpy.logging import addLoggerProxy
+            addLoggerProxy(byref(callbacks))
+        except ImportError:  # pragma: no cover - without it the messages are the bare formats
+            pass
+        return callbacks
+
+    def refresh(self, comp: Component):
+        """Reads `comp`'s outputs (and the variables its links read) into `latest`."""
+        latest = self.latest[comp.name]
+        for kind, vrs in self.read[comp.name].items():
+            latest.update(zip(((kind, vr) for vr in vrs), comp.get_values(kind, vrs)))
+
+    def inputs_of(self, comp: Component, fresh: bool) -> dict[str, tuple[list[int], list]]:
+        """The values of `comp`'s connected inputs from its sources' latest outputs; with
+        `fresh`, read now from sources still in initialization mode."""
+        by_type: dict[str, tuple[list[int], list]] = {}
+        if fresh:
+            for source in {id(link.source): link.source for link in self.links[comp.name]}.values():
+                self.refresh(source)
+        for link in self.links[comp.name]:
+            vrs, values = by_type.setdefault(link.kind, ([], []))
+            vrs.append(link.target_vr)
+            values.append(link.value(self.latest[link.source.name]))
+        return by_type
+
+    def start_values(self, overrides: list[tuple[str, Any]]) -> dict[str, list[tuple[Any, Any, str]]]:
+        """The values to set, by component: the SSD's bindings, then `overrides`, typed and
+        checked, each as (variable, value, origin)."""
+        values: dict[str, list[tuple[Any, Any, str]]] = {n: [] for n in self.components}
+        for b in self.spec.bindings:
+            comp = self.components.get(b.component)
+            if comp is None or b.variable not in comp.variables:
+                warnings.warn(f"{b.origin}: there is no variable {b.component}.{b.variable}; its value is ignored, "
+                              "as SSP prescribes", RunWarning, stacklevel=4)
+                continue
+            v = comp.variables[b.variable]
+            if v.causality not in ("parameter", "input") or v.variability == "constant":
+                warnings.warn(f"{b.origin}: {b.component}.{b.variable} is {with_article(v.variability)} {v.causality}, "
+                              "which cannot be parameterized; its value is ignored", RunWarning, stacklevel=4)
+                continue
+            values[b.component].append((v, typed(v, b.value, f"{b.origin}: {b.component}.{b.variable}"), b.origin))
+        for target, value in overrides:
+            name, variable = split_name(target, "--set")
+            if name not in self.components:
+                raise RunError(f"--set {target}: there is no component {name} "
+                               f"(the components are {', '.join(self.components)})")
+            v = self.components[name].variable(variable, f"--set {target}")
+            if v.causality not in ("parameter", "input") or v.variability == "constant":
+                raise RunError(f"--set {target}: {target} is {with_article(v.variability)} {v.causality}; "
+                               "only parameters and inputs can be set")
+            values[name].append((v, typed(v, value, f"--set {target}"), "--set"))
+        return values
+
+    def set_up(self, start: float, stop: float, values: dict[str, list[tuple[Any, Any, str]]]):
+        """Instantiates every component, sets up the experiment and sets the values of its
+        parameters (those of its inputs wait for initialization mode)."""
+        for comp in self.order:
+            comp.time = start
+            comp.instantiate(self.callbacks)
+            comp.call("fmi2SetupExperiment", lambda: comp.fmu.setupExperiment(startTime=start, stopTime=stop))
+            for v, value, _ in values[comp.name]:
+                if v.causality != "input":
+                    comp.set_values({base_type(v): ([v.valueReference], [value])})
+
+    def initialize(self, values: dict[str, list[tuple[Any, Any, str]]]):
+        """Initialization mode for every component: the bound values of its inputs, then, in
+        order, its connected inputs, and out of initialization mode; then every output read."""
+        for comp in self.order:
+            comp.call("fmi2EnterInitializationMode", comp.fmu.enterInitializationMode)
+            for v, value, _ in values[comp.name]:
+                if v.causality == "input":
+                    comp.set_values({base_type(v): ([v.valueReference], [value])})
+        for comp in self.order:
+            comp.set_values(self.inputs_of(comp, fresh=True))
+            comp.call("fmi2ExitInitializationMode", comp.fmu.exitInitializationMode)
+        for comp in self.order:
+            self.refresh(comp)
+
+    def step(self, t: float, h: float, algorithm: str):
+        """One communication step from `t` to `t + h`, Gauss-Seidel or Jacobi."""
+        if algorithm == "jacobi":
+            pending = [(comp, self.inputs_of(comp, fresh=False)) for comp in self.order]
+            for comp, inputs in pending:
+                comp.set_values(inputs)
+            for comp in self.order:
+                comp.call("fmi2DoStep", lambda: comp.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h))
+                comp.time = t + h
+            for comp in self.order:
+                self.refresh(comp)
+        else:
+            for comp in self.order:
+                comp.set_values(self.inputs_of(comp, fresh=False))
+                comp.call("fmi2DoStep", lambda: comp.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h))
+                comp.time = t + h
+                self.refresh(comp)
+
+    def terminate(self):
+        for comp in self.order:
+            comp.call("fmi2Terminate", comp.fmu.terminate)
+
+    def free(self):
+        """Frees every instance, after reporting how often each of its warnings came."""
+        for c in self.components.values():
+            c.report_repetitions()
+            c.free()

@@ -1,0 +1,101 @@
+"""A run of an SSP: unpack it, read its SSD, build the master, set up, initialize, step to
+the stop time while recording (see :mod:`.master` for the algorithm)."""
+
+from __future__ import annotations
+
+import math
+import os
+import shutil
+import tempfile
+import zipfile
+from typing import Any, Iterable
+
+import numpy as np
+
+from .errors import RunError
+from .master import ALGORITHMS, Master
+from .progress import Progress
+from .recorder import Recorder
+from .ssd import read_ssd
+
+
+def run(ssp_path: str, stop: float | None = None, step: float | None = None, algorithm: str = "gauss-seidel",
+        overrides: dict[str, Any] | Iterable[str] | None = None, record: Iterable[str] | None = None,
+        start: float | None = None, progress: bool = False) -> np.ndarray:
+    """Runs the system of `ssp_path` (an .ssp, an unpacked SSP directory or an .ssd) from
+    `start` to `stop` in communication steps of `step` (defaults: the SSD's default
+    experiment) with the master `algorithm`; `overrides` ({"comp.var": value} or
+    ["comp.var=value"]) are set after the SSD's parameter bindings. Returns the results as a
+    structured array (``time`` and ``component.variable`` columns); raises RunError."""
+    if algorithm not in ALGORITHMS:
+        raise RunError(f"algorithm {algorithm!r}: choose {' or '.join(ALGORITHMS)}")
+    work_dir = tempfile.mkdtemp(prefix="flightfmu-run-")
+    master = None
+    try:
+        if os.path.isfile(ssp_path) and zipfile.is_zipfile(ssp_path):
+            try:
+                with zipfile.ZipFile(ssp_path) as z:
+                    z.extractall(os.path.join(work_dir, "ssp"))
+            except (zipfile.BadZipFile, OSError) as e:
+                raise RunError(f"cannot unpack {ssp_path}: {e}") from None
+            spec = read_ssd(os.path.join(work_dir, "ssp"))
+        elif os.path.exists(ssp_path):
+            spec = read_ssd(ssp_path)
+        else:
+            raise RunError(f"{ssp_path} does not exist")
+        start = start if start is not None else (spec.start_time or 0.0)
+        stop = stop if stop is not None else spec.stop_time
+        step = step if step is not None else spec.step_size
+        if stop is None or step is None:
+            raise RunError(f"{ssp_path} has no default {'stop time' if stop is None else 'step size'}: give it")
+        if not (math.isfinite(start) and math.isfinite(stop) and stop > start and step > 0):
+            raise RunError(f"start {start}, stop {stop}, step {step}: need start < stop and step > 0")
+        master = Master(spec, work_dir)
+        return simulate(master, start, stop, step, algorithm, parse_overrides(overrides), record, progress)
+    finally:
+        if master is not None:
+            master.free()
+        shutil.rmtree(work_dir, ignore_errors=True)
+
+
+def simulate(master: Master, start: float, stop: float, h: float, algorithm: str,
+             overrides: list[tuple[str, Any]], record: Iterable[str] | None, progress: bool) -> np.ndarray:
+    """Runs `master` from `start` to `stop` in steps of `h`; a RunError carries the rows so far."""
+    recorder = Recorder(master, record)
+    values = master.start_values(overrides)
+    n = max(1, math.ceil((stop - start) / h - 1e-9))
+    recorder.allocate(n + 1)
+    bar = None
+    try:
+        master.set_up(start, stop, values)
+        master.initialize(values)
+        recorder.record(0, start)
+        bar = Progress(progress, stop)
+        for k in range(n):
+            t = start + k * h
+            # The last step ends at stop: shortened when stop is not on the grid.
+            step = stop - t if k == n - 1 and abs(stop - t - h) > 1e-9 * h else h
+            master.step(t, step, algorithm)
+            recorder.record(k + 1, stop if k == n - 1 else start + (k + 1) * h)
+            bar.update((k + 1) / n, t + step, force=bar.shown and k == n - 1)
+        bar.close()
+        master.terminate()
+    except RunError as e:
+        if bar is not None:
+            bar.close()
+        raise RunError(str(e), recorder.results()) from None
+    return recorder.rows
+
+
+def parse_overrides(items: Iterable[str] | dict | None) -> list[tuple[str, Any]]:
+    if items is None:
+        return []
+    if isinstance(items, dict):
+        return list(items.items())
+    result = []
+    for item in items:
+        target, sep, value = item.partition("=")
+        if not sep:
+            raise RunError(f"--set {item}: write component.variable=value")
+        result.append((target.strip(), value.strip()))
+    return result
