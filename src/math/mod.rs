@@ -1,4 +1,5 @@
 //! Numerical building blocks shared by the models.
 pub mod attitude;
+pub mod rigid_body;
 pub mod rk4;
 pub mod table;

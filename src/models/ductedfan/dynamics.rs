@@ -1,57 +1,47 @@
-//! The ducted-fan rigid body (Yoshitani et al., section 3.2, with the signs of
-//! `shared/ductedfan/README.md`): forces and moments of the control vanes, the body drag,
-//! the momentum drag at the inlet, the rotor's thrust and gyroscopics and the legs, and the
-//! state derivative, as pure functions.
+//! The ducted fan's forces and moments (Yoshitani et al., section 3.2, with the signs of
+//! `docs/data.md`): the control vanes, the body drag, the momentum drag at the inlet, the
+//! rotor's thrust, gyroscopics and spin-up reaction and the legs, and the state derivative on
+//! the rigid body of [`crate::math::rigid_body`], as pure functions.
 //!
 //! Body axes x forward, y right, z down along the duct axis, origin at the c.g.; the
-//! propeller at the top, thrust along −z. Flat, non-rotating Earth, constant gravity and air
-//! density; the wind is the air mass's velocity over the ground, constant over a step.
-//! Every load is a force at a point of the body and its moment `r × F`, so the moment
-//! equations are the README's by construction (the tests check them term by term).
+//! propeller at the top, thrust along −z. Constant air density; the wind is the air mass's
+//! velocity over the ground, constant over a step. Every load is a force at a point of the
+//! body and its moment `r × F`, so the moment equations are the paper's by construction (the
+//! tests check them term by term).
 
-use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3, Vector4};
+use nalgebra::{Vector3, Vector4};
 
 use super::actuators::{Motor, Servo};
 use super::ground;
 use super::params::DuctedFanParams;
-use crate::math::attitude::quaternion_rate;
+use crate::math::rigid_body::{
+    Inertia, Load, MassProperties, PlantState, RigidBody, RigidBodyRates,
+};
 
-/// The plant's state.
+/// The plant's state: the rigid body, the rotor and the vanes.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct State {
-    /// Position of the c.g., m, north-east-down; altitude `h = -pos_ned.z`.
-    pub pos_ned: Vector3<f64>,
-    /// Velocity over the ground in body axes, m/s.
-    pub vel_body: Vector3<f64>,
-    /// Attitude, body to NED: `v_ned = attitude * v_body`.
-    pub attitude: UnitQuaternion<f64>,
-    /// Body rates P, Q, R, rad/s.
-    pub omega: Vector3<f64>,
+    pub body: RigidBody,
     /// Rotor speed ω_th relative to the body, about +z (clockwise seen from above), rad/s.
     pub rotor_speed: f64,
     /// Control-vane deflections δ1..δ4, rad.
     pub vanes: Vector4<f64>,
 }
 
-/// Rates of the [`State`] components (the attitude's as its four quaternion components).
+/// Rates of the [`State`] components.
 #[derive(Clone, Copy, Debug)]
 pub struct StateDerivative {
-    pub pos_ned: Vector3<f64>,
-    pub vel_body: Vector3<f64>,
-    pub attitude: Quaternion<f64>,
-    pub omega: Vector3<f64>,
+    pub body: RigidBodyRates,
     pub rotor_speed: f64,
     pub vanes: Vector4<f64>,
 }
 
 impl std::ops::Add for StateDerivative {
     type Output = Self;
+    #[inline]
     fn add(self, o: Self) -> Self {
         StateDerivative {
-            pos_ned: self.pos_ned + o.pos_ned,
-            vel_body: self.vel_body + o.vel_body,
-            attitude: self.attitude + o.attitude,
-            omega: self.omega + o.omega,
+            body: self.body + o.body,
             rotor_speed: self.rotor_speed + o.rotor_speed,
             vanes: self.vanes + o.vanes,
         }
@@ -60,14 +50,36 @@ impl std::ops::Add for StateDerivative {
 
 impl std::ops::Mul<f64> for StateDerivative {
     type Output = Self;
+    #[inline]
     fn mul(self, k: f64) -> Self {
         StateDerivative {
-            pos_ned: self.pos_ned * k,
-            vel_body: self.vel_body * k,
-            attitude: self.attitude * k,
-            omega: self.omega * k,
+            body: self.body * k,
             rotor_speed: self.rotor_speed * k,
             vanes: self.vanes * k,
+        }
+    }
+}
+
+impl PlantState for State {
+    type Rates = StateDerivative;
+    fn body(&self) -> &RigidBody {
+        &self.body
+    }
+    fn body_mut(&mut self) -> &mut RigidBody {
+        &mut self.body
+    }
+    fn body_rates(rates: &StateDerivative) -> &RigidBodyRates {
+        &rates.body
+    }
+    fn body_rates_mut(rates: &mut StateDerivative) -> &mut RigidBodyRates {
+        &mut rates.body
+    }
+    #[inline]
+    fn advanced_with(&self, body: RigidBody, d: &StateDerivative, h: f64) -> Self {
+        State {
+            body,
+            rotor_speed: self.rotor_speed + d.rotor_speed * h,
+            vanes: self.vanes + d.vanes * h,
         }
     }
 }
@@ -81,39 +93,6 @@ pub struct Commands {
     pub rotor_speed: f64,
     /// Velocity of the air mass over the ground, NED, m/s.
     pub wind_ned: Vector3<f64>,
-}
-
-/// A force and its moment about the c.g., body axes, N and N·m.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Load {
-    pub force: Vector3<f64>,
-    pub moment: Vector3<f64>,
-}
-
-impl Load {
-    pub const ZERO: Load = Load {
-        force: Vector3::new(0.0, 0.0, 0.0),
-        moment: Vector3::new(0.0, 0.0, 0.0),
-    };
-
-    /// Force `force` acting at `point` (body axes from the c.g.).
-    #[inline]
-    pub fn at(point: Vector3<f64>, force: Vector3<f64>) -> Load {
-        Load {
-            force,
-            moment: point.cross(&force),
-        }
-    }
-}
-
-impl std::ops::Add for Load {
-    type Output = Load;
-    fn add(self, o: Load) -> Load {
-        Load {
-            force: self.force + o.force,
-            moment: self.moment + o.moment,
-        }
-    }
 }
 
 /// The control vanes seen from above: the unit position of each vane's centre of pressure
@@ -147,6 +126,8 @@ pub struct Evaluation {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Plant {
     pub params: DuctedFanParams,
+    /// Mass and inertia (J_xz = 0: axisymmetric).
+    pub body: MassProperties,
     /// k_v, m/rad.
     pub duct_velocity_gain: f64,
     pub servo: Servo,
@@ -157,6 +138,10 @@ impl Plant {
     pub fn new(params: DuctedFanParams) -> Self {
         Plant {
             params,
+            body: MassProperties {
+                mass: params.mass,
+                inertia: Inertia::new(params.inertia_x, params.inertia_y, params.inertia_z, 0.0),
+            },
             duct_velocity_gain: params.duct_velocity_gain(),
             servo: Servo {
                 time_constant: params.vane_time_constant,
@@ -169,22 +154,6 @@ impl Plant {
             },
         }
     }
-}
-
-/// The air velocity in body axes: ground velocity less the wind.
-#[inline]
-pub fn air_relative_velocity(x: &State, wind_ned: &Vector3<f64>) -> Vector3<f64> {
-    x.vel_body - x.attitude.inverse_transform_vector(wind_ned)
-}
-
-/// Airspeed, angle of attack and sideslip `(vt, alpha, beta)` of a body-axis air velocity,
-/// as for an aeroplane: `alpha = atan2(w, u)`, `beta = atan2(v, √(u² + w²))`. In edgewise
-/// flight (along x) they read as usual; in a vertical climb alpha is −90°, descending +90°.
-/// All three are 0 at zero airspeed.
-#[inline]
-pub fn air_angles(v_air: &Vector3<f64>) -> (f64, f64, f64) {
-    let uw = (v_air.x * v_air.x + v_air.z * v_air.z).sqrt();
-    (v_air.norm(), v_air.z.atan2(v_air.x), v_air.y.atan2(uw))
 }
 
 /// Lift F_Lvi = ½ρ c_Lvδ δi v_ad² S_v (sign of δi) and drag F_dvi = ½ρ (c_dv0 + c_dvδ |δi|)
@@ -231,22 +200,19 @@ pub fn momentum_drag(v_air: &Vector3<f64>, duct_velocity: f64, p: &DuctedFanPara
     Load::at(Vector3::new(0.0, 0.0, p.inlet_z), force)
 }
 
-/// The rotor's moments on the body: gyroscopic `−ω × (0, 0, I_th ω_th)` = (−h Q, +h P, 0) and
-/// the spin-up reaction −I_th ω̇_th in yaw. The propeller's drag torque −k_Q ω² and the fixed
-/// vanes' +k_Q ω² cancel exactly (by design, at every speed) and do not appear.
+/// The rotor's angular momentum `I_th ω_th` along +z, kg·m²/s: the rigid body turns it into
+/// the gyroscopic couple `−ω × h` = (−h Q, +h P, 0).
 #[inline]
-pub fn rotor_moment(
-    omega: &Vector3<f64>,
-    rotor_speed: f64,
-    rotor_acceleration: f64,
-    p: &DuctedFanParams,
-) -> Vector3<f64> {
-    let h = p.rotor_inertia * rotor_speed;
-    Vector3::new(
-        -h * omega.y,
-        h * omega.x,
-        -p.rotor_inertia * rotor_acceleration,
-    )
+pub fn rotor_momentum(rotor_speed: f64, p: &DuctedFanParams) -> Vector3<f64> {
+    Vector3::new(0.0, 0.0, p.rotor_inertia * rotor_speed)
+}
+
+/// The reaction of the rotor's spin-up on the body, −I_th ω̇_th in yaw. The propeller's drag
+/// torque −k_Q ω² and the fixed vanes' +k_Q ω² cancel exactly (by design, at every speed) and
+/// do not appear.
+#[inline]
+pub fn spin_up_reaction(rotor_acceleration: f64, p: &DuctedFanParams) -> Vector3<f64> {
+    Vector3::new(0.0, 0.0, -p.rotor_inertia * rotor_acceleration)
 }
 
 /// The state derivative at state `x` under commands `u`. Never panics and never allocates;
@@ -254,64 +220,50 @@ pub fn rotor_moment(
 #[inline]
 pub fn evaluate(x: &State, u: &Commands, plant: &Plant) -> Evaluation {
     let p = &plant.params;
-    let to_ned: Matrix3<f64> = x.attitude.to_rotation_matrix().into_inner();
-    let v_air = x.vel_body - to_ned.transpose() * u.wind_ned;
+    let body = &x.body;
+    let to_ned = body.to_ned();
+    let v_air = body.vel_body - to_ned.tr_mul(&u.wind_ned);
 
     let rotor_acceleration = plant.motor.rate(x.rotor_speed, u.rotor_speed);
     let duct_velocity = plant.duct_velocity_gain * x.rotor_speed;
     let thrust = p.thrust_coefficient * x.rotor_speed * x.rotor_speed;
 
-    let contact = ground::contact(&x.pos_ned, &to_ned, &x.vel_body, &x.omega, &p.ground);
+    let contact = ground::contact(
+        &body.pos_ned,
+        &to_ned,
+        &body.vel_body,
+        &body.omega,
+        &p.ground,
+    );
     let aero = vane_load(&x.vanes, duct_velocity, p)
         + body_drag(&v_air, p)
         + momentum_drag(&v_air, duct_velocity, p);
-    let force = aero.force + Vector3::new(0.0, 0.0, -thrust) + contact.force;
-    let moment =
-        aero.moment + contact.moment + rotor_moment(&x.omega, x.rotor_speed, rotor_acceleration, p);
-
-    let specific_force = force / p.mass;
-    // Gravity (0, 0, g) in NED, into body axes: g times the last row of the body-to-NED matrix.
-    let gravity_body = Vector3::new(to_ned[(2, 0)], to_ned[(2, 1)], to_ned[(2, 2)]) * p.gravity;
-    let vel_dot = specific_force + gravity_body - x.omega.cross(&x.vel_body);
+    let load = Load {
+        force: aero.force + Vector3::new(0.0, 0.0, -thrust) + contact.force,
+        moment: aero.moment + contact.moment + spin_up_reaction(rotor_acceleration, p),
+    };
+    let rotor = rotor_momentum(x.rotor_speed, p);
+    let a = body.accelerations(&to_ned, &load, &rotor, &plant.body, p.gravity);
 
     Evaluation {
         derivative: StateDerivative {
-            pos_ned: to_ned * x.vel_body,
-            vel_body: vel_dot,
-            attitude: quaternion_rate(&x.attitude, &x.omega),
-            omega: angular_acceleration(&x.omega, &moment, p),
+            body: a.rates,
             rotor_speed: rotor_acceleration,
             vanes: Vector4::from_fn(|i, _| plant.servo.rate(x.vanes[i], u.vanes[i])),
         },
         v_air,
         thrust,
         duct_velocity,
-        specific_force,
+        specific_force: a.specific_force,
         ground_force: contact.normal,
     }
-}
-
-/// Euler's equations with a diagonal inertia (J_xz = 0), the paper's (28)-(30): ω̇ for rates
-/// `omega` and the total moment `moment` (the rotor's terms included).
-#[inline]
-pub fn angular_acceleration(
-    omega: &Vector3<f64>,
-    moment: &Vector3<f64>,
-    p: &DuctedFanParams,
-) -> Vector3<f64> {
-    let (ix, iy, iz) = (p.inertia_x, p.inertia_y, p.inertia_z);
-    let (pr, qr, rr) = (omega.x, omega.y, omega.z);
-    Vector3::new(
-        (moment.x - qr * rr * (iz - iy)) / ix,
-        (moment.y - pr * rr * (ix - iz)) / iy,
-        (moment.z - pr * qr * (iy - ix)) / iz,
-    )
 }
 
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
     use crate::math::attitude::Euler;
+    use nalgebra::UnitQuaternion;
 
     pub const P: DuctedFanParams = DuctedFanParams::DEFAULT;
 
@@ -332,10 +284,12 @@ pub(crate) mod tests {
     /// Level, at rest, 10 m up, rotor at `rotor_speed`.
     pub fn hovering(rotor_speed: f64) -> State {
         State {
-            pos_ned: Vector3::new(0.0, 0.0, -10.0),
-            vel_body: Vector3::zeros(),
-            attitude: UnitQuaternion::identity(),
-            omega: Vector3::zeros(),
+            body: RigidBody {
+                pos_ned: Vector3::new(0.0, 0.0, -10.0),
+                vel_body: Vector3::zeros(),
+                attitude: UnitQuaternion::identity(),
+                omega: Vector3::zeros(),
+            },
             rotor_speed,
             vanes: Vector4::zeros(),
         }
@@ -377,8 +331,8 @@ pub(crate) mod tests {
         let x = hovering(omega);
         let e = evaluate(&x, &holding(&x), &plant());
         let d = e.derivative;
-        assert!(d.vel_body.amax() < 1e-12, "{}", d.vel_body);
-        assert_eq!(d.omega, Vector3::zeros());
+        assert!(d.body.vel_body.amax() < 1e-12, "{}", d.body.vel_body);
+        assert_eq!(d.body.omega, Vector3::zeros());
         assert_eq!(d.rotor_speed, 0.0);
         assert!((e.thrust - P.mass * P.gravity).abs() < 1e-10);
         assert!(
@@ -466,7 +420,7 @@ pub(crate) mod tests {
     fn angular_response(vanes: Vector4<f64>) -> Vector3<f64> {
         let mut x = hovering(hover_speed());
         x.vanes = vanes;
-        evaluate(&x, &holding(&x), &plant()).derivative.omega
+        evaluate(&x, &holding(&x), &plant()).derivative.body.omega
     }
 
     #[test]
@@ -516,8 +470,8 @@ pub(crate) mod tests {
         assert!((h - 0.124).abs() < 0.001);
         // pitching up at 0.5 rad/s: L = −h Q = −0.062 N m (a quarter of 10° of vane)
         let mut x = hovering(omega_th);
-        x.omega = Vector3::new(0.0, 0.5, 0.0);
-        let acc = evaluate(&x, &holding(&x), &plant()).derivative.omega;
+        x.body.omega = Vector3::new(0.0, 0.5, 0.0);
+        let acc = evaluate(&x, &holding(&x), &plant()).derivative.body.omega;
         assert!(
             (acc.x * P.inertia_x + h * 0.5).abs() < 1e-12,
             "{}",
@@ -526,14 +480,16 @@ pub(crate) mod tests {
         assert!((acc.x * P.inertia_x + 0.062).abs() < 0.001);
         assert!(acc.y.abs() < 1e-12 && acc.z.abs() < 1e-12);
         // rolling right: M = +h P
-        x.omega = Vector3::new(0.5, 0.0, 0.0);
-        let acc = evaluate(&x, &holding(&x), &plant()).derivative.omega;
+        x.body.omega = Vector3::new(0.5, 0.0, 0.0);
+        let acc = evaluate(&x, &holding(&x), &plant()).derivative.body.omega;
         assert!((acc.y * P.inertia_y - h * 0.5).abs() < 1e-12);
         assert!(acc.x.abs() < 1e-12 && acc.z.abs() < 1e-12);
         // the sign is the precession of a rotor spinning about +z: M = ω × H_rotor reversed
-        let rotor = Vector3::new(0.0, 0.0, h);
-        let expected = -Vector3::new(0.5, 0.0, 0.0).cross(&rotor);
-        assert!((rotor_moment(&x.omega, omega_th, 0.0, &P) - expected).amax() < 1e-15);
+        let rotor = rotor_momentum(omega_th, &P);
+        assert_eq!(rotor, Vector3::new(0.0, 0.0, h));
+        let couple = -x.body.omega.cross(&rotor);
+        let inertia = Vector3::new(P.inertia_x, P.inertia_y, P.inertia_z);
+        assert!((acc.component_mul(&inertia) - couple).amax() < 1e-15);
     }
 
     #[test]
@@ -546,7 +502,7 @@ pub(crate) mod tests {
         let rotor_acceleration = 200.0 / P.motor_time_constant;
         assert!((d.rotor_speed - rotor_acceleration).abs() < 1e-9);
         // the rotor spins about +z: speeding it up pushes the body to −z (yaw left)
-        assert!((d.omega.z + P.rotor_inertia * rotor_acceleration / P.inertia_z).abs() < 1e-9);
+        assert!((d.body.omega.z + P.rotor_inertia * rotor_acceleration / P.inertia_z).abs() < 1e-9);
     }
 
     #[test]
@@ -554,7 +510,7 @@ pub(crate) mod tests {
         // moving forward through still air, and hovering in a wind from the north: the same
         // relative wind from the front; the inlet above the c.g. is pushed back: nose up
         let mut forward = hovering(hover_speed());
-        forward.vel_body = Vector3::new(2.0, 0.0, 0.0);
+        forward.body.vel_body = Vector3::new(2.0, 0.0, 0.0);
         let a = evaluate(&forward, &holding(&forward), &plant());
         let still = hovering(hover_speed());
         let mut u = holding(&still);
@@ -562,9 +518,9 @@ pub(crate) mod tests {
         let b = evaluate(&still, &u, &plant());
         for e in [&a, &b] {
             assert!((e.v_air - Vector3::new(2.0, 0.0, 0.0)).amax() < 1e-15);
-            assert!(e.derivative.omega.y > 0.0, "nose up");
+            assert!(e.derivative.body.omega.y > 0.0, "nose up");
         }
-        assert!((a.derivative.omega - b.derivative.omega).amax() < 1e-15);
+        assert!((a.derivative.body.omega - b.derivative.body.omega).amax() < 1e-15);
         // the momentum drag's moment dominates the body drag's (which acts below the c.g.)
         let m = momentum_drag(&a.v_air, a.duct_velocity, &P).moment.y;
         let mass_flow = P.air_density * P.duct_area * a.duct_velocity;
@@ -573,10 +529,11 @@ pub(crate) mod tests {
         assert!(body_drag(&a.v_air, &P).moment.y.abs() < 0.1 * m);
         // a relative wind from the right rolls left, away from it
         let mut right = hovering(hover_speed());
-        right.vel_body = Vector3::new(0.0, 2.0, 0.0);
+        right.body.vel_body = Vector3::new(0.0, 2.0, 0.0);
         assert!(
             evaluate(&right, &holding(&right), &plant())
                 .derivative
+                .body
                 .omega
                 .x
                 < 0.0
@@ -597,20 +554,21 @@ pub(crate) mod tests {
     #[test]
     fn wind_enters_through_the_air_relative_velocity() {
         let mut x = hovering(hover_speed());
-        x.attitude = Euler::new(0.1, -0.05, 0.7).to_quaternion();
-        x.vel_body = Vector3::new(0.5, -0.3, 0.2);
+        x.body.attitude = Euler::new(0.1, -0.05, 0.7).to_quaternion();
+        x.body.vel_body = Vector3::new(0.5, -0.3, 0.2);
         let wind = Vector3::new(-3.0, 2.0, 0.5);
         let mut windy = x;
-        windy.vel_body = x.vel_body + x.attitude.inverse_transform_vector(&wind);
+        windy.body.vel_body = x.body.vel_body + x.body.attitude.inverse_transform_vector(&wind);
         let mut u = holding(&x);
         let a = evaluate(&x, &u, &plant_in_the_air());
         u.wind_ned = wind;
         let b = evaluate(&windy, &u, &plant_in_the_air());
         assert!((a.v_air - b.v_air).amax() < 1e-15);
         assert!((a.specific_force - b.specific_force).amax() < 1e-13);
-        assert!((a.derivative.omega - b.derivative.omega).amax() < 1e-13);
+        let (da, db) = (a.derivative.body, b.derivative.body);
+        assert!((da.omega - db.omega).amax() < 1e-13);
         // the track moves with the air mass
-        assert!((b.derivative.pos_ned - a.derivative.pos_ned - wind).amax() < 1e-13);
+        assert!((db.pos_ned - da.pos_ned - wind).amax() < 1e-13);
         // and a wind changes the loads of a vehicle at rest over the ground
         let c = evaluate(&x, &u, &plant_in_the_air());
         assert!((c.specific_force - a.specific_force).amax() > 0.1);
@@ -622,16 +580,17 @@ pub(crate) mod tests {
     fn held_attitude_velocity(euler: Euler, seconds: f64) -> Vec<Vector3<f64>> {
         let plant = plant_in_the_air();
         let mut x = hovering(hover_speed());
-        x.attitude = euler.to_quaternion();
+        x.body.attitude = euler.to_quaternion();
         let acceleration = |v: &Vector3<f64>| -> Vector3<f64> {
             let mut y = x;
-            y.vel_body = x
+            y.body.vel_body = x
+                .body
                 .attitude
                 .inverse_transform_vector(&Vector3::new(v.x, v.y, 0.0));
             let mut at = |omega: f64| {
                 y.rotor_speed = omega;
                 // with no rates, the NED acceleration is the body one turned
-                x.attitude * evaluate(&y, &holding(&y), &plant).derivative.vel_body
+                x.body.attitude * evaluate(&y, &holding(&y), &plant).derivative.body.vel_body
             };
             // secant on the rotor speed for zero vertical acceleration
             let (mut w0, mut w1) = (hover_speed(), hover_speed() * 1.01);
@@ -709,15 +668,15 @@ pub(crate) mod tests {
     fn the_vehicle_falls_at_one_g_with_the_rotor_stopped() {
         let x = hovering(0.0);
         let e = evaluate(&x, &holding(&x), &plant());
-        assert!((e.derivative.vel_body.z - P.gravity).abs() < 1e-15);
+        assert!((e.derivative.body.vel_body.z - P.gravity).abs() < 1e-15);
         assert_eq!(e.specific_force, Vector3::zeros());
     }
 
     #[test]
     fn a_non_finite_state_gives_non_finite_rates_without_panicking() {
         let mut x = hovering(hover_speed());
-        x.vel_body.x = f64::NAN;
+        x.body.vel_body.x = f64::NAN;
         let e = evaluate(&x, &holding(&x), &plant());
-        assert!(e.derivative.vel_body.iter().any(|v| v.is_nan()));
+        assert!(e.derivative.body.vel_body.iter().any(|v| v.is_nan()));
     }
 }

@@ -7,16 +7,17 @@
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
-use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector4};
+use nalgebra::{Vector3, Vector4};
 
-use super::dynamics::{self, air_angles, Commands, Plant, State, StateDerivative};
+use super::dynamics::{self, Commands, Plant, State};
 use super::params::{DuctedFanParams, Ground};
 use super::trim::{self, HoverRequest};
 use crate::fmi::blob::{Reader, Writer};
 use crate::fmi::log::Severity;
 use crate::fmi::{Log, Model, ModelInfo, Values, Variable};
 use crate::math::attitude::Euler;
-use crate::math::rk4::{rk4_step, substeps, OdeState};
+use crate::math::rigid_body::{self, Integrated, RigidBody, SAVED_BODY_LEN};
+use crate::math::rk4::substeps;
 use crate::model_variables;
 
 const D: DuctedFanParams = DuctedFanParams::DEFAULT;
@@ -135,49 +136,6 @@ pub static INFO: ModelInfo = ModelInfo::new(
     (0.0, 15.0, 0.01),
 );
 
-/// The integrated state with the attitude as a raw quaternion that RK4 may take slightly off
-/// the unit sphere within a step.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct PlantState {
-    state: State,
-    attitude: Quaternion<f64>,
-}
-
-impl OdeState for PlantState {
-    type Derivative = StateDerivative;
-    fn advanced(&self, d: &StateDerivative, h: f64) -> Self {
-        let x = &self.state;
-        let attitude = self.attitude + d.attitude * h;
-        PlantState {
-            state: State {
-                pos_ned: x.pos_ned + d.pos_ned * h,
-                vel_body: x.vel_body + d.vel_body * h,
-                attitude: UnitQuaternion::from_quaternion(attitude),
-                omega: x.omega + d.omega * h,
-                rotor_speed: x.rotor_speed + d.rotor_speed * h,
-                vanes: x.vanes + d.vanes * h,
-            },
-            attitude,
-        }
-    }
-}
-
-impl PlantState {
-    fn new(state: State) -> Self {
-        PlantState {
-            state,
-            attitude: *state.attitude.quaternion(),
-        }
-    }
-
-    /// Back on the unit sphere after a step.
-    fn normalized(mut self) -> Self {
-        self.state.attitude = UnitQuaternion::from_quaternion(self.attitude);
-        self.attitude = *self.state.attitude.quaternion();
-        self
-    }
-}
-
 /// What stays fixed after initialization.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Config {
@@ -256,27 +214,21 @@ fn commands(values: &Values) -> Commands {
 #[derive(Clone, Debug)]
 pub struct DuctedFan {
     config: Config,
-    state: PlantState,
+    state: Integrated<State>,
 }
 
 impl DuctedFan {
     /// Refuses a state the model cannot continue from, naming what is wrong.
-    fn check(&self, x: &PlantState) -> Result<(), String> {
+    fn check(&self, x: &Integrated<State>) -> Result<(), String> {
         let s = &x.state;
-        let finite = s
-            .pos_ned
-            .iter()
-            .chain(s.vel_body.iter())
-            .chain(s.omega.iter())
-            .chain(s.vanes.iter())
-            .chain(x.attitude.coords.iter())
-            .all(|v| v.is_finite())
+        let finite = x.body_is_finite()
+            && s.vanes.iter().all(|v| v.is_finite())
             && s.rotor_speed.is_finite();
         if !finite {
             return Err("the state is no longer finite (the vehicle diverged)".into());
         }
         let g = &self.config.plant.params.ground;
-        let below = -s.pos_ned.z - g.height;
+        let below = s.body.altitude() - g.height;
         if g.enabled && below < 0.0 {
             return Err(format!(
                 "the c.g. is {:.3} m below the ground surface (ground_height {} m): the vehicle went through the ground (too hard a landing for ground_stiffness, or a solver_step too long for the contact)",
@@ -289,31 +241,8 @@ impl DuctedFan {
     fn write_outputs(&self, values: &mut Values, u: &Commands) {
         let x = &self.state.state;
         let e = dynamics::evaluate(x, u, &self.config.plant);
-        let euler = Euler::from_quaternion(&x.attitude);
-        let (vt, alpha, beta) = air_angles(&e.v_air);
-        let vel_ned = x.attitude * x.vel_body;
+        rigid_body::write_standard_outputs(values, V::Vt, &x.body, &e.v_air, &e.specific_force);
         let outputs = [
-            (V::Vt, vt),
-            (V::Alpha, alpha),
-            (V::Beta, beta),
-            (V::Phi, euler.phi),
-            (V::Theta, euler.theta),
-            (V::Psi, euler.psi),
-            (V::P, x.omega.x),
-            (V::Q, x.omega.y),
-            (V::R, x.omega.z),
-            (V::PosN, x.pos_ned.x),
-            (V::PosE, x.pos_ned.y),
-            (V::H, -x.pos_ned.z),
-            (V::VelN, vel_ned.x),
-            (V::VelE, vel_ned.y),
-            (V::VelD, vel_ned.z),
-            (V::U, e.v_air.x),
-            (V::Vb, e.v_air.y),
-            (V::W, e.v_air.z),
-            (V::Ax, e.specific_force.x),
-            (V::Ay, e.specific_force.y),
-            (V::Az, e.specific_force.z),
             (V::Vane1, x.vanes[0]),
             (V::Vane2, x.vanes[1]),
             (V::Vane3, x.vanes[2]),
@@ -338,14 +267,16 @@ impl DuctedFan {
         .to_quaternion();
         let v_air = Vector3::new(values.real(V::U0), values.real(V::V0), values.real(V::W0));
         State {
-            pos_ned: Vector3::new(
-                values.real(V::PosN0),
-                values.real(V::PosE0),
-                -values.real(V::H0),
-            ),
-            vel_body: v_air + attitude.inverse_transform_vector(&u.wind_ned),
-            attitude,
-            omega: Vector3::new(values.real(V::P0), values.real(V::Q0), values.real(V::R0)),
+            body: RigidBody {
+                pos_ned: Vector3::new(
+                    values.real(V::PosN0),
+                    values.real(V::PosE0),
+                    -values.real(V::H0),
+                ),
+                vel_body: v_air + attitude.inverse_transform_vector(&u.wind_ned),
+                attitude,
+                omega: Vector3::new(values.real(V::P0), values.real(V::Q0), values.real(V::R0)),
+            },
             rotor_speed: values.real(V::RotorSpeed0),
             vanes: u.vanes.map(|d| config.plant.servo.saturate(d)),
         }
@@ -377,12 +308,12 @@ impl DuctedFan {
         if t.on_ground {
             log.event(&format!(
                 "hover trim: on the ground at h = {:.4} m (ground_height {} m), each leg compressed {:.2} mm, rotor at {:.1} rad/s; the hover rotor speed here is {:.3} rad/s ({rpm:.0} rpm)",
-                -t.state.pos_ned.z, p.ground.height, t.leg_compression * 1e3, t.state.rotor_speed, t.rotor_speed
+                t.state.body.altitude(), p.ground.height, t.leg_compression * 1e3, t.state.rotor_speed, t.rotor_speed
             ));
         } else {
             log.event(&format!(
                 "hover trim at h = {:.3} m: rotor speed {:.3} rad/s ({rpm:.0} rpm), thrust {:.4} N, duct velocity {:.3} m/s; residual {:.1e}",
-                -t.state.pos_ned.z, t.rotor_speed, p.thrust_coefficient * t.rotor_speed.powi(2),
+                t.state.body.altitude(), t.rotor_speed, p.thrust_coefficient * t.rotor_speed.powi(2),
                 config.plant.duct_velocity_gain * t.rotor_speed, t.residual
             ));
         }
@@ -408,13 +339,7 @@ impl DuctedFan {
         let plant = &self.config.plant;
         let mut x = self.state;
         for i in 0..n {
-            x = rk4_step(&x, h, |x| {
-                let mut d = dynamics::evaluate(&x.state, &u, plant).derivative;
-                // the kinematics of the raw quaternion: q̇ = ½ q ⊗ ω is linear in q
-                d.attitude *= x.attitude.norm();
-                d
-            })
-            .normalized();
+            x = x.step(h, |x| dynamics::evaluate(x, &u, plant).derivative);
             self.check(&x)
                 .map_err(|m| format!("at t = {:.6} s: {m}", time + (i + 1) as f64 * h))?;
         }
@@ -434,7 +359,7 @@ impl Model for DuctedFan {
         let u = commands(&values);
         DuctedFan {
             config,
-            state: PlantState::new(Self::initial_state(&values, &config, &u)),
+            state: Integrated::new(Self::initial_state(&values, &config, &u)),
         }
     }
 
@@ -459,7 +384,7 @@ impl Model for DuctedFan {
         };
         let candidate = DuctedFan {
             config,
-            state: PlantState::new(state),
+            state: Integrated::new(state),
         };
         candidate
             .check(&candidate.state)
@@ -478,46 +403,32 @@ impl Model for DuctedFan {
 
     fn save(&self, out: &mut Writer) {
         let x = &self.state.state;
-        let numbers: Vec<f64> = x
-            .pos_ned
-            .iter()
-            .chain(x.vel_body.iter())
-            .chain(self.state.attitude.coords.iter())
-            .chain(x.omega.iter())
-            .chain(x.vanes.iter())
-            .copied()
-            .chain([x.rotor_speed])
-            .collect();
+        let mut numbers = self.state.save_body().to_vec();
+        numbers.extend(x.vanes.iter());
+        numbers.push(x.rotor_speed);
         out.f64s(&numbers);
     }
 
     fn load(&mut self, input: &mut Reader, values: &Values) -> Result<(), String> {
         let config = Config::from(values);
-        let n = input.f64s(18)?;
-        if n.iter().any(|v| !v.is_finite()) {
+        let n = input.f64s(SAVED_BODY_LEN + 5)?;
+        let (body, own) = n.split_at(SAVED_BODY_LEN);
+        if own.iter().any(|v| !v.is_finite()) {
             return Err("the saved ducted-fan state holds a non-finite number".into());
         }
-        // coords are (i, j, k, w)
-        let attitude = Quaternion::new(n[9], n[6], n[7], n[8]);
-        if (attitude.norm() - 1.0).abs() > 1e-6 {
-            return Err("the saved attitude is not a unit quaternion".into());
-        }
-        let rotor_speed = n[17];
+        let body = rigid_body::load_body(body.try_into().expect("split at its length"))?;
+        let rotor_speed = own[4];
         if rotor_speed < 0.0 {
             return Err(format!(
                 "the saved rotor speed {rotor_speed} rad/s is negative"
             ));
         }
-        let state = State {
-            pos_ned: Vector3::new(n[0], n[1], n[2]),
-            vel_body: Vector3::new(n[3], n[4], n[5]),
-            attitude: UnitQuaternion::new_unchecked(attitude),
-            omega: Vector3::new(n[10], n[11], n[12]),
-            vanes: Vector4::new(n[13], n[14], n[15], n[16]),
-            rotor_speed,
-        };
         self.config = config;
-        self.state = PlantState { state, attitude };
+        self.state = Integrated::new(State {
+            body,
+            vanes: Vector4::new(own[0], own[1], own[2], own[3]),
+            rotor_speed,
+        });
         Ok(())
     }
 }
@@ -560,6 +471,11 @@ mod tests {
             model.do_step(*time, 0.01, values).unwrap();
             *time += 0.01;
         }
+    }
+
+    #[test]
+    fn the_rigid_body_outputs_are_declared_in_their_order() {
+        rigid_body::check_standard_outputs(V::VARIABLES, V::Vt).unwrap();
     }
 
     #[test]

@@ -17,6 +17,7 @@ use nalgebra::{Vector3, Vector4};
 use super::dynamics::{evaluate, Commands, Plant, State};
 use super::params::DuctedFanParams;
 use crate::math::attitude::Euler;
+use crate::math::rigid_body::RigidBody;
 
 /// Where and how to hover.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -88,10 +89,12 @@ pub fn hover(req: &HoverRequest, plant: &Plant) -> Result<Hover, String> {
     let hover_speed = hover_rotor_speed(&req.vanes, &req.wind_ned, p)?;
     let attitude = Euler::new(0.0, 0.0, req.psi).to_quaternion();
     let mut state = State {
-        pos_ned: req.pos_ned,
-        vel_body: Vector3::zeros(),
-        attitude,
-        omega: Vector3::zeros(),
+        body: RigidBody {
+            pos_ned: req.pos_ned,
+            vel_body: Vector3::zeros(),
+            attitude,
+            omega: Vector3::zeros(),
+        },
         rotor_speed: plant.motor.saturate(hover_speed),
         vanes: req.vanes,
     };
@@ -111,7 +114,7 @@ pub fn hover(req: &HoverRequest, plant: &Plant) -> Result<Hover, String> {
         let load = p.mass * p.gravity + vertical_body_drag(&req.wind_ned, p) - net_thrust;
         leg_compression = load.max(0.0) / (4.0 * g.stiffness);
         state.rotor_speed = omega;
-        state.pos_ned.z = -(g.height + g.leg_depth - leg_compression);
+        state.body.pos_ned.z = -(g.height + g.leg_depth - leg_compression);
     }
     let commands = Commands {
         vanes: req.vanes,
@@ -119,7 +122,7 @@ pub fn hover(req: &HoverRequest, plant: &Plant) -> Result<Hover, String> {
         wind_ned: req.wind_ned,
     };
     let d = evaluate(&state, &commands, plant).derivative;
-    let residual = d.vel_body.amax().max(d.omega.amax());
+    let residual = d.body.vel_body.amax().max(d.body.omega.amax());
     Ok(Hover {
         state,
         rotor_speed: hover_speed,
@@ -155,8 +158,8 @@ mod tests {
         assert!((h.rotor_speed - (P.mass * P.gravity / P.thrust_coefficient).sqrt()).abs() < 1e-9);
         assert!(!h.on_ground);
         assert!(h.residual < 1e-12, "{}", h.residual);
-        assert_eq!(h.state.pos_ned, Vector3::new(12.0, -4.0, -10.0));
-        assert!((h.state.attitude.euler_angles().2 - 0.8).abs() < 1e-15);
+        assert_eq!(h.state.body.pos_ned, Vector3::new(12.0, -4.0, -10.0));
+        assert!((h.state.body.attitude.euler_angles().2 - 0.8).abs() < 1e-15);
     }
 
     #[test]
@@ -200,7 +203,7 @@ mod tests {
         let expected =
             (P.mass * P.gravity - P.thrust_coefficient * 600.0 * 600.0) / (4.0 * g.stiffness);
         assert!((h.leg_compression - expected).abs() < 1e-15);
-        assert!((-h.state.pos_ned.z - (g.height + g.leg_depth - expected)).abs() < 1e-15);
+        assert!((-h.state.body.pos_ned.z - (g.height + g.leg_depth - expected)).abs() < 1e-15);
         assert!(h.residual < 1e-12, "{}", h.residual);
         // the hover speed is still reported for the controller
         assert!((h.rotor_speed - 1032.0).abs() < 1.0);
@@ -215,7 +218,7 @@ mod tests {
         plant.params.ground.height = -10.0;
         let h = hover(&request(0.0), &plant).unwrap();
         assert!(!h.on_ground && h.residual < 1e-12);
-        assert_eq!(h.state.pos_ned.z, 0.0);
+        assert_eq!(h.state.body.pos_ned.z, 0.0);
     }
 
     #[test]

@@ -3,7 +3,7 @@
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
-use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+use nalgebra::Vector3;
 
 use super::dynamics::{self, Airframe, Controls, State, StateDerivative};
 use super::servo::Servo;
@@ -12,7 +12,10 @@ use crate::fmi::blob::{Reader, Writer};
 use crate::fmi::log::Severity;
 use crate::fmi::{Log, Model, ModelInfo, Values, Variable};
 use crate::math::attitude::Euler;
-use crate::math::rk4::{rk4_step, substeps, OdeState};
+use crate::math::rigid_body::{
+    self, body_velocity, Integrated, PlantState, RigidBody, RigidBodyRates, SAVED_BODY_LEN,
+};
+use crate::math::rk4::substeps;
 use crate::model_variables;
 
 const DEG: f64 = PI / 180.0;
@@ -68,8 +71,6 @@ model_variables! {
         Vt = Variable::output("vt", "m/s", "True airspeed"),
         Alpha = Variable::output("alpha", "rad", "Angle of attack"),
         Beta = Variable::output("beta", "rad", "Sideslip angle"),
-        Mach = Variable::output("mach", "1", "Mach number"),
-        Qbar = Variable::output("qbar", "Pa", "Dynamic pressure"),
         Phi = Variable::output("phi", "rad", "Roll angle (3-2-1 Euler)"),
         Theta = Variable::output("theta", "rad", "Pitch angle (3-2-1 Euler)"),
         Psi = Variable::output("psi", "rad", "Heading (3-2-1 Euler), in (-pi, pi]"),
@@ -88,6 +89,8 @@ model_variables! {
         Ax = Variable::output("ax", "m/s2", "Specific force at the c.g., body x (accelerometer)"),
         Ay = Variable::output("ay", "m/s2", "Specific force at the c.g., body y (accelerometer)"),
         Az = Variable::output("az", "m/s2", "Specific force at the c.g., body z (accelerometer; -g in level flight)"),
+        Mach = Variable::output("mach", "1", "Mach number"),
+        Qbar = Variable::output("qbar", "Pa", "Dynamic pressure"),
         Nz = Variable::output("nz", "1", "Normal load factor -az/g (1 in level flight)"),
         Power = Variable::output("power", "%", "Engine power, percent"),
         Thrust = Variable::output("thrust", "N", "Engine thrust along body x"),
@@ -108,89 +111,71 @@ pub static INFO: ModelInfo = ModelInfo::new(
     (0.0, 60.0, 0.01),
 );
 
-/// The integrated state: airframe, surface deflections, and the attitude as a raw
-/// quaternion that RK4 may take slightly off the unit sphere within a step.
+/// The aircraft's state: the airframe (rigid body and engine) and the surface deflections.
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct PlantState {
+struct AircraftState {
     airframe: State,
-    attitude: Quaternion<f64>,
     /// Elevator, aileron, rudder deflections, rad.
     surfaces: Vector3<f64>,
 }
 
 #[derive(Clone, Copy)]
-struct PlantDerivative {
+struct AircraftRates {
     airframe: StateDerivative,
     surfaces: Vector3<f64>,
 }
 
-impl std::ops::Add for PlantDerivative {
+impl std::ops::Add for AircraftRates {
     type Output = Self;
+    #[inline]
     fn add(self, o: Self) -> Self {
-        let (a, b) = (self.airframe, o.airframe);
-        PlantDerivative {
+        AircraftRates {
             airframe: StateDerivative {
-                pos_ned: a.pos_ned + b.pos_ned,
-                vel_body: a.vel_body + b.vel_body,
-                attitude: a.attitude + b.attitude,
-                omega: a.omega + b.omega,
-                power: a.power + b.power,
+                body: self.airframe.body + o.airframe.body,
+                power: self.airframe.power + o.airframe.power,
             },
             surfaces: self.surfaces + o.surfaces,
         }
     }
 }
 
-impl std::ops::Mul<f64> for PlantDerivative {
+impl std::ops::Mul<f64> for AircraftRates {
     type Output = Self;
+    #[inline]
     fn mul(self, k: f64) -> Self {
-        let a = self.airframe;
-        PlantDerivative {
+        AircraftRates {
             airframe: StateDerivative {
-                pos_ned: a.pos_ned * k,
-                vel_body: a.vel_body * k,
-                attitude: a.attitude * k,
-                omega: a.omega * k,
-                power: a.power * k,
+                body: self.airframe.body * k,
+                power: self.airframe.power * k,
             },
             surfaces: self.surfaces * k,
         }
     }
 }
 
-impl OdeState for PlantState {
-    type Derivative = PlantDerivative;
-    fn advanced(&self, d: &PlantDerivative, h: f64) -> Self {
-        let (x, dx) = (&self.airframe, &d.airframe);
-        let attitude = self.attitude + dx.attitude * h;
-        PlantState {
+impl PlantState for AircraftState {
+    type Rates = AircraftRates;
+    fn body(&self) -> &RigidBody {
+        &self.airframe.body
+    }
+    fn body_mut(&mut self) -> &mut RigidBody {
+        &mut self.airframe.body
+    }
+    fn body_rates(rates: &AircraftRates) -> &RigidBodyRates {
+        &rates.airframe.body
+    }
+    fn body_rates_mut(rates: &mut AircraftRates) -> &mut RigidBodyRates {
+        &mut rates.airframe.body
+    }
+    #[inline]
+    fn advanced_with(&self, body: RigidBody, d: &AircraftRates, h: f64) -> Self {
+        AircraftState {
             airframe: State {
-                pos_ned: x.pos_ned + dx.pos_ned * h,
-                vel_body: x.vel_body + dx.vel_body * h,
-                attitude: UnitQuaternion::from_quaternion(attitude),
-                omega: x.omega + dx.omega * h,
-                power: x.power + dx.power * h,
+                body,
+                power: self.airframe.power + d.airframe.power * h,
             },
-            attitude,
             surfaces: self.surfaces + d.surfaces * h,
         }
-    }
-}
-
-impl PlantState {
-    fn new(airframe: State, surfaces: Vector3<f64>) -> Self {
-        PlantState {
-            airframe,
-            attitude: *airframe.attitude.quaternion(),
-            surfaces,
-        }
-    }
-
-    /// Back on the unit sphere after a step.
-    fn normalized(mut self) -> Self {
-        self.airframe.attitude = UnitQuaternion::from_quaternion(self.attitude);
-        self.attitude = *self.airframe.attitude.quaternion();
-        self
     }
 }
 
@@ -231,7 +216,7 @@ impl Config {
     }
 
     /// The deflections the airframe sees: the servo states, or the saturated commands.
-    fn deflections(&self, x: &PlantState, u: &Inputs) -> Vector3<f64> {
+    fn deflections(&self, x: &AircraftState, u: &Inputs) -> Vector3<f64> {
         if self.actuators {
             x.surfaces
         } else {
@@ -239,7 +224,7 @@ impl Config {
         }
     }
 
-    fn controls(&self, x: &PlantState, u: &Inputs) -> Controls {
+    fn controls(&self, x: &AircraftState, u: &Inputs) -> Controls {
         let d = self.deflections(x, u);
         Controls {
             throttle: u.throttle,
@@ -250,18 +235,16 @@ impl Config {
     }
 
     /// The plant's derivative: airframe, and servos when they are on.
-    fn derivative(&self, x: &PlantState, u: &Inputs) -> PlantDerivative {
+    fn derivative(&self, x: &AircraftState, u: &Inputs) -> AircraftRates {
         let controls = self.controls(x, u);
-        let mut airframe =
+        let airframe =
             dynamics::evaluate(&x.airframe, &controls, &u.wind_ned, &self.airframe).derivative;
-        // The kinematics of the raw quaternion: q̇ = ½ q ⊗ ω is linear in q.
-        airframe.attitude *= x.attitude.norm();
         let surfaces = if self.actuators {
             Vector3::from_fn(|i, _| self.servos[i].rate(x.surfaces[i], u.surfaces[i]))
         } else {
             Vector3::zeros()
         };
-        PlantDerivative { airframe, surfaces }
+        AircraftRates { airframe, surfaces }
     }
 }
 
@@ -287,32 +270,27 @@ impl Inputs {
 #[derive(Clone, Debug)]
 pub struct F16 {
     config: Config,
-    state: PlantState,
+    state: Integrated<AircraftState>,
 }
 
 impl F16 {
     /// Refuses a state the model cannot continue from, naming what is wrong.
-    fn check(&self, x: &PlantState, wind_ned: &Vector3<f64>) -> Result<(), String> {
-        let a = &x.airframe;
-        let finite = a
-            .pos_ned
-            .iter()
-            .chain(a.vel_body.iter())
-            .chain(a.omega.iter())
-            .chain(x.surfaces.iter())
-            .all(|v| v.is_finite())
-            && x.attitude.coords.iter().all(|v| v.is_finite())
-            && a.power.is_finite();
+    fn check(&self, x: &Integrated<AircraftState>, wind_ned: &Vector3<f64>) -> Result<(), String> {
+        let s = &x.state;
+        let finite = x.body_is_finite()
+            && s.surfaces.iter().all(|v| v.is_finite())
+            && s.airframe.power.is_finite();
         if !finite {
             return Err("the state is no longer finite (the aircraft diverged)".into());
         }
-        let vt = dynamics::air_relative_velocity(a, wind_ned).norm();
+        let body = &s.airframe.body;
+        let vt = body.air_velocity(wind_ned).norm();
         if vt < MIN_AIRSPEED {
             return Err(format!(
                 "airspeed {vt:.3} m/s: the F-16 model is defined only above {MIN_AIRSPEED} m/s"
             ));
         }
-        let h = -a.pos_ned.z;
+        let h = body.altitude();
         if h > MAX_ALTITUDE {
             return Err(format!(
                 "altitude {h:.0} m is above the model's atmosphere ({MAX_ALTITUDE} m)"
@@ -322,39 +300,26 @@ impl F16 {
     }
 
     fn write_outputs(&self, values: &mut Values, inputs: &Inputs) {
-        let x = &self.state;
-        let a = &x.airframe;
+        let x = &self.state.state;
         let controls = self.config.controls(x, inputs);
-        let e = dynamics::evaluate(a, &controls, &inputs.wind_ned, &self.config.airframe);
-        let euler = Euler::from_quaternion(&a.attitude);
-        let v_air = dynamics::air_relative_velocity(a, &inputs.wind_ned);
-        let vel_ned = a.attitude * a.vel_body;
+        let e = dynamics::evaluate(
+            &x.airframe,
+            &controls,
+            &inputs.wind_ned,
+            &self.config.airframe,
+        );
+        rigid_body::write_standard_outputs(
+            values,
+            V::Vt,
+            &x.airframe.body,
+            &e.v_air,
+            &e.specific_force,
+        );
         let outputs = [
-            (V::Vt, e.air.vt),
-            (V::Alpha, e.air.alpha),
-            (V::Beta, e.air.beta),
             (V::Mach, e.air.mach),
             (V::Qbar, e.air.qbar),
-            (V::Phi, euler.phi),
-            (V::Theta, euler.theta),
-            (V::Psi, euler.psi),
-            (V::P, a.omega.x),
-            (V::Q, a.omega.y),
-            (V::R, a.omega.z),
-            (V::PosN, a.pos_ned.x),
-            (V::PosE, a.pos_ned.y),
-            (V::H, -a.pos_ned.z),
-            (V::VelN, vel_ned.x),
-            (V::VelE, vel_ned.y),
-            (V::VelD, vel_ned.z),
-            (V::U, v_air.x),
-            (V::Vb, v_air.y),
-            (V::W, v_air.z),
-            (V::Ax, e.specific_force.x),
-            (V::Ay, e.specific_force.y),
-            (V::Az, e.specific_force.z),
             (V::Nz, -e.specific_force.z / self.config.airframe.g),
-            (V::Power, a.power),
+            (V::Power, x.airframe.power),
             (V::Thrust, e.thrust),
             (V::Elevator, controls.elevator),
             (V::Aileron, controls.aileron),
@@ -373,20 +338,22 @@ impl F16 {
             values.real(V::Psi0),
         )
         .to_quaternion();
-        let v_air = dynamics::body_velocity(
+        let v_air = body_velocity(
             values.real(V::Vt0),
             values.real(V::Alpha0),
             values.real(V::Beta0),
         );
         State {
-            pos_ned: Vector3::new(
-                values.real(V::PosN0),
-                values.real(V::PosE0),
-                -values.real(V::H0),
-            ),
-            vel_body: v_air + attitude.inverse() * wind_ned,
-            attitude,
-            omega: Vector3::new(values.real(V::P0), values.real(V::Q0), values.real(V::R0)),
+            body: RigidBody {
+                pos_ned: Vector3::new(
+                    values.real(V::PosN0),
+                    values.real(V::PosE0),
+                    -values.real(V::H0),
+                ),
+                vel_body: v_air + attitude.inverse() * wind_ned,
+                attitude,
+                omega: Vector3::new(values.real(V::P0), values.real(V::Q0), values.real(V::R0)),
+            },
             power: values.real(V::Power0),
         }
     }
@@ -446,12 +413,13 @@ impl F16 {
             }
         }
         let mut state = t.state;
-        state.pos_ned = Vector3::new(
+        let body = &mut state.body;
+        body.pos_ned = Vector3::new(
             values.real(V::PosN0),
             values.real(V::PosE0),
             -values.real(V::H0),
         );
-        state.vel_body += state.attitude.inverse() * wind_ned;
+        body.vel_body += body.attitude.inverse() * wind_ned;
         Ok((state, t.controls))
     }
 }
@@ -464,7 +432,7 @@ impl F16 {
         let (n, h) = substeps(step, self.config.solver_step);
         let mut x = self.state;
         for i in 0..n {
-            x = rk4_step(&x, h, |x| self.config.derivative(x, &inputs)).normalized();
+            x = x.step(h, |x| self.config.derivative(x, &inputs));
             self.check(&x, &inputs.wind_ned)
                 .map_err(|m| format!("at t = {:.6} s: {m}", time + (i + 1) as f64 * h))?;
         }
@@ -484,10 +452,10 @@ impl Model for F16 {
         let inputs = Inputs::from(&values);
         F16 {
             config,
-            state: PlantState::new(
-                Self::initial_state(&values, &inputs.wind_ned),
-                Vector3::zeros(),
-            ),
+            state: Integrated::new(AircraftState {
+                airframe: Self::initial_state(&values, &inputs.wind_ned),
+                surfaces: Vector3::zeros(),
+            }),
         }
     }
 
@@ -508,7 +476,7 @@ impl Model for F16 {
         let surfaces = Vector3::from_fn(|i, _| {
             config.servos[i].saturate([trim.elevator, trim.aileron, trim.rudder][i])
         });
-        let state = PlantState::new(airframe, surfaces);
+        let state = Integrated::new(AircraftState { airframe, surfaces });
         let candidate = F16 { config, state };
         candidate.check(&state, &inputs.wind_ned)?;
         *self = candidate;
@@ -527,43 +495,39 @@ impl Model for F16 {
     }
 
     fn save(&self, out: &mut Writer) {
-        let x = &self.state;
-        let a = &x.airframe;
-        let numbers: Vec<f64> = a
-            .pos_ned
-            .iter()
-            .chain(a.vel_body.iter())
-            .chain(x.attitude.coords.iter())
-            .chain(a.omega.iter())
-            .chain(x.surfaces.iter())
-            .copied()
-            .chain([a.power])
-            .collect();
+        let x = &self.state.state;
+        let mut numbers = self.state.save_body().to_vec();
+        numbers.extend(x.surfaces.iter());
+        numbers.push(x.airframe.power);
         out.f64s(&numbers);
     }
 
     fn load(&mut self, input: &mut Reader, values: &Values) -> Result<(), String> {
-        self.config = Config::from(values);
-        let n = input.f64s(17)?;
-        if n.iter().any(|v| !v.is_finite()) {
+        let config = Config::from(values);
+        let n = input.f64s(SAVED_BODY_LEN + 4)?;
+        let (body, own) = n.split_at(SAVED_BODY_LEN);
+        if own.iter().any(|v| !v.is_finite()) {
             return Err("the saved F-16 state holds a non-finite number".into());
         }
-        let attitude = Quaternion::new(n[9], n[6], n[7], n[8]);
-        if (attitude.norm() - 1.0).abs() > 1e-6 {
-            return Err("the saved attitude is not a unit quaternion".into());
-        }
-        let airframe = State {
-            pos_ned: Vector3::new(n[0], n[1], n[2]),
-            vel_body: Vector3::new(n[3], n[4], n[5]),
-            attitude: UnitQuaternion::new_unchecked(attitude),
-            omega: Vector3::new(n[10], n[11], n[12]),
-            power: n[16],
-        };
-        self.state = PlantState {
-            airframe,
-            attitude,
-            surfaces: Vector3::new(n[13], n[14], n[15]),
-        };
+        let body = rigid_body::load_body(body.try_into().expect("split at its length"))?;
+        self.config = config;
+        self.state = Integrated::new(AircraftState {
+            airframe: State {
+                body,
+                power: own[3],
+            },
+            surfaces: Vector3::new(own[0], own[1], own[2]),
+        });
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_rigid_body_outputs_are_declared_in_their_order() {
+        rigid_body::check_standard_outputs(V::VARIABLES, V::Vt).unwrap();
     }
 }

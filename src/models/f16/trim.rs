@@ -20,9 +20,10 @@ use std::fmt;
 
 use nalgebra::Vector3;
 
-use super::dynamics::{body_velocity, evaluate, wind_axis_rates, Airframe, Controls, State};
+use super::dynamics::{evaluate, Airframe, Controls, State};
 use super::engine::tgear;
 use crate::math::attitude::Euler;
+use crate::math::rigid_body::{air_angle_rates, body_velocity, RigidBody};
 
 /// Which steady flight to trim for.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -225,7 +226,7 @@ fn initial_guesses(req: &TrimRequest, af: &Airframe) -> [Unknowns; 2] {
         TrimKind::PullUp { pitch_rate } => req.gamma.cos() + req.vt * pitch_rate / af.g,
     };
     let (_, _, _, qbar) = super::atmosphere::air_data(req.altitude, req.vt);
-    let lift_coefficient = load_factor * af.mass * af.g / (qbar * af.s);
+    let lift_coefficient = load_factor * af.body.mass * af.g / (qbar * af.s);
     // Below stall, -CZ ≈ 0.1 + 0.063 per degree of alpha (the CZ table, alpha 0..20°).
     let alpha_deg = ((lift_coefficient - 0.1) / 0.063).clamp(-5.0, 35.0);
     let lift_based = [
@@ -266,10 +267,12 @@ fn flight_condition(req: &TrimRequest, af: &Airframe, x: &Unknowns) -> FlightCon
     };
     FlightCondition {
         state: State {
-            pos_ned: Vector3::new(0.0, 0.0, -req.altitude),
-            vel_body: body_velocity(req.vt, alpha, beta),
-            attitude: Euler::new(phi, theta, req.psi).to_quaternion(),
-            omega,
+            body: RigidBody {
+                pos_ned: Vector3::new(0.0, 0.0, -req.altitude),
+                vel_body: body_velocity(req.vt, alpha, beta),
+                attitude: Euler::new(phi, theta, req.psi).to_quaternion(),
+                omega,
+            },
             power: tgear(throttle),
         },
         controls: Controls {
@@ -313,8 +316,10 @@ fn climb_pitch(alpha: f64, beta: f64, phi: f64, gamma: f64) -> f64 {
 /// vṫ, α̇, β̇, Ṗ, Q̇, Ṙ at the unknowns `x`.
 fn residuals(req: &TrimRequest, af: &Airframe, x: &Unknowns) -> [f64; 6] {
     let c = flight_condition(req, af, x);
-    let d = evaluate(&c.state, &c.controls, &Vector3::zeros(), af).derivative;
-    let (vt_dot, alpha_dot, beta_dot) = wind_axis_rates(&c.state.vel_body, &d.vel_body);
+    let d = evaluate(&c.state, &c.controls, &Vector3::zeros(), af)
+        .derivative
+        .body;
+    let (vt_dot, alpha_dot, beta_dot) = air_angle_rates(&c.state.body.vel_body, &d.vel_body);
     [vt_dot, alpha_dot, beta_dot, d.omega.x, d.omega.y, d.omega.z]
 }
 
@@ -445,16 +450,9 @@ mod tests {
     /// All the state's rates (not only the trimmed ones) vanish, except position and attitude.
     fn assert_steady(t: &Trim, af: &Airframe) {
         let e = evaluate(&t.state, &t.controls, &Vector3::zeros(), af);
-        let (vt_dot, alpha_dot, beta_dot) =
-            wind_axis_rates(&t.state.vel_body, &e.derivative.vel_body);
-        for r in [
-            vt_dot,
-            alpha_dot,
-            beta_dot,
-            e.derivative.omega.x,
-            e.derivative.omega.y,
-            e.derivative.omega.z,
-        ] {
+        let d = e.derivative.body;
+        let (vt_dot, alpha_dot, beta_dot) = air_angle_rates(&t.state.body.vel_body, &d.vel_body);
+        for r in [vt_dot, alpha_dot, beta_dot, d.omega.x, d.omega.y, d.omega.z] {
             assert!(r.abs() < 1e-9, "residual {r}");
         }
         assert_eq!(e.derivative.power, 0.0);
@@ -494,10 +492,10 @@ mod tests {
             assert_steady(&t, &af);
             assert!((t.theta - t.alpha - gamma).abs() < 1e-15);
             let e = evaluate(&t.state, &t.controls, &Vector3::zeros(), &af);
-            let velocity_ned = e.derivative.pos_ned;
+            let velocity_ned = e.derivative.body.pos_ned;
             assert!((-velocity_ned.z - 200.0 * gamma.sin()).abs() < 1e-9);
             // unaccelerated: the accelerometer reads 1 g up
-            let force_ned = t.state.attitude * e.specific_force;
+            let force_ned = t.state.body.attitude * e.specific_force;
             assert!(
                 (force_ned - Vector3::new(0.0, 0.0, -af.g)).amax() < 1e-9,
                 "{force_ned}"
@@ -524,7 +522,7 @@ mod tests {
             };
             let t = trim(&req, &af).unwrap();
             assert_steady(&t, &af);
-            let rates = euler_rates(&Euler::new(t.phi, t.theta, req.psi), &t.state.omega);
+            let rates = euler_rates(&Euler::new(t.phi, t.theta, req.psi), &t.state.body.omega);
             assert!(
                 (rates.z - turn_rate).abs() < 1e-12
                     && rates.x.abs() < 1e-12
@@ -532,14 +530,14 @@ mod tests {
             );
             assert!(t.phi.signum() == turn_rate.signum());
             let e = evaluate(&t.state, &t.controls, &Vector3::zeros(), &af);
-            let velocity_ned = e.derivative.pos_ned;
+            let velocity_ned = e.derivative.body.pos_ned;
             assert!(
                 (-velocity_ned.z - vt * gamma.sin()).abs() < 1e-9,
                 "climb rate"
             );
             // the velocity turns about the vertical at ψ̇: a = ψ̇ ẑ × v, f = a - g
             let acceleration = Vector3::new(0.0, 0.0, turn_rate).cross(&velocity_ned);
-            let force_ned = t.state.attitude * e.specific_force;
+            let force_ned = t.state.body.attitude * e.specific_force;
             assert!((force_ned - (acceleration - Vector3::new(0.0, 0.0, af.g))).amax() < 1e-9);
             if gamma == 0.0 {
                 // level: load factor sqrt(1 + G²); nz ≈ 1 / cos φ (exact for alpha = beta = 0)
@@ -572,14 +570,14 @@ mod tests {
             };
             let t = trim(&req, &af).unwrap();
             assert_steady(&t, &af);
-            assert_eq!(t.state.omega, Vector3::new(0.0, pitch_rate, 0.0));
+            assert_eq!(t.state.body.omega, Vector3::new(0.0, pitch_rate, 0.0));
             assert_eq!((t.phi, t.theta), (0.0, t.alpha));
             // the engine's angular momentum needs some aileron and rudder
             assert!(t.controls.aileron != 0.0 && t.controls.rudder != 0.0);
             // the path curves up at Q: normal specific force vt Q + g on a level path (cos beta:
             // the trim has a hair of sideslip)
             let e = evaluate(&t.state, &t.controls, &Vector3::zeros(), &af);
-            let force_ned = t.state.attitude * e.specific_force;
+            let force_ned = t.state.body.attitude * e.specific_force;
             let expected = vt * t.beta.cos() * pitch_rate + af.g;
             assert!((force_ned.z + expected).abs() < 1e-9, "{force_ned}");
             assert!(force_ned.xy().amax() < 1e-9, "{force_ned}");

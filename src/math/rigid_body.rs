@@ -1,0 +1,655 @@
+//! One rigid body for every plant (JSBSim's `FGPropagate` with `FGAccelerations`, and the air
+//! angles of `FGAuxiliary`): the state of a body over a flat, non-rotating Earth with constant
+//! gravity, its kinematics, Euler's equations given the plant's force and moment, the
+//! integration of the attitude quaternion, the air-relative velocity and angles, the outputs
+//! every plant has, and the saved state. A plant supplies only its own force and moment (and
+//! the angular momentum of its rotors).
+//!
+//! Axes: position north-east-down from the origin (altitude `h = -pos_ned.z`); body axes x
+//! forward, y right, z down; the attitude rotates body-axis vectors into NED, `v_ned =
+//! attitude * v_body` (see [`crate::math::attitude`]).
+
+use std::ops::{Add, Mul};
+
+use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
+
+use super::attitude::{quaternion_rate, Euler};
+use super::rk4::{rk4_step, OdeState};
+use crate::fmi::{Values, Variable};
+
+/// Position, velocity, attitude and rates of the body.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RigidBody {
+    /// Position of the c.g., m, north-east-down.
+    pub pos_ned: Vector3<f64>,
+    /// Velocity over the ground in body axes (u, v, w), m/s.
+    pub vel_body: Vector3<f64>,
+    /// Attitude, body to NED.
+    pub attitude: UnitQuaternion<f64>,
+    /// Body rates P, Q, R, rad/s.
+    pub omega: Vector3<f64>,
+}
+
+/// Rates of the [`RigidBody`] components (the attitude's as its four quaternion components).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RigidBodyRates {
+    pub pos_ned: Vector3<f64>,
+    pub vel_body: Vector3<f64>,
+    pub attitude: Quaternion<f64>,
+    pub omega: Vector3<f64>,
+}
+
+impl Add for RigidBodyRates {
+    type Output = Self;
+    #[inline]
+    fn add(self, o: Self) -> Self {
+        RigidBodyRates {
+            pos_ned: self.pos_ned + o.pos_ned,
+            vel_body: self.vel_body + o.vel_body,
+            attitude: self.attitude + o.attitude,
+            omega: self.omega + o.omega,
+        }
+    }
+}
+
+impl Mul<f64> for RigidBodyRates {
+    type Output = Self;
+    #[inline]
+    fn mul(self, k: f64) -> Self {
+        RigidBodyRates {
+            pos_ned: self.pos_ned * k,
+            vel_body: self.vel_body * k,
+            attitude: self.attitude * k,
+            omega: self.omega * k,
+        }
+    }
+}
+
+/// A force and its moment about the c.g., body axes, N and N·m.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Load {
+    pub force: Vector3<f64>,
+    pub moment: Vector3<f64>,
+}
+
+impl Load {
+    pub const ZERO: Load = Load {
+        force: Vector3::new(0.0, 0.0, 0.0),
+        moment: Vector3::new(0.0, 0.0, 0.0),
+    };
+
+    /// Force `force` acting at `point` (body axes from the c.g.).
+    #[inline]
+    pub fn at(point: Vector3<f64>, force: Vector3<f64>) -> Load {
+        Load {
+            force,
+            moment: point.cross(&force),
+        }
+    }
+}
+
+impl Add for Load {
+    type Output = Load;
+    #[inline]
+    fn add(self, o: Load) -> Load {
+        Load {
+            force: self.force + o.force,
+            moment: self.moment + o.moment,
+        }
+    }
+}
+
+/// The inverse inertia of a body symmetric about its xz plane (`J_xy = J_yz = 0`), as the
+/// constants c1..c9 of Stevens & Lewis (section 1.7): c3, c4, c7, c9 in 1/(kg·m²), the others
+/// dimensionless. A plant may give them rounded, as the book's F-16 does.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inertia {
+    pub c1: f64,
+    pub c2: f64,
+    pub c3: f64,
+    pub c4: f64,
+    pub c5: f64,
+    pub c6: f64,
+    pub c7: f64,
+    pub c8: f64,
+    pub c9: f64,
+}
+
+impl Inertia {
+    /// The constants of the moments of inertia `jx`, `jy`, `jz` and the product `jxz`
+    /// (`J = [[jx, 0, -jxz], [0, jy, 0], [-jxz, 0, jz]]`), kg·m².
+    pub fn new(jx: f64, jy: f64, jz: f64, jxz: f64) -> Self {
+        let gamma = jx * jz - jxz * jxz;
+        Inertia {
+            c1: ((jy - jz) * jz - jxz * jxz) / gamma,
+            c2: (jx - jy + jz) * jxz / gamma,
+            c3: jz / gamma,
+            c4: jxz / gamma,
+            c5: (jz - jx) / jy,
+            c6: jxz / jy,
+            c7: 1.0 / jy,
+            c8: (jx * (jx - jy) + jxz * jxz) / gamma,
+            c9: jx / gamma,
+        }
+    }
+
+    /// Euler's equations `J ω̇ = M − ω × (J ω + h)`: the body's angular acceleration at rates
+    /// `omega` under the moment `moment` (N·m), with rotors of angular momentum `rotor`
+    /// (body axes, kg·m²/s) aboard, whose gyroscopic couple `−ω × h` couples the axes.
+    #[inline]
+    pub fn angular_acceleration(
+        &self,
+        omega: &Vector3<f64>,
+        moment: &Vector3<f64>,
+        rotor: &Vector3<f64>,
+    ) -> Vector3<f64> {
+        let Inertia {
+            c1,
+            c2,
+            c3,
+            c4,
+            c5,
+            c6,
+            c7,
+            c8,
+            c9,
+        } = *self;
+        let (p, q, r) = (omega.x, omega.y, omega.z);
+        let (roll, pitch, yaw) = (moment.x, moment.y, moment.z);
+        let (hx, hy, hz) = (rotor.x, rotor.y, rotor.z);
+        // The book's grouping, with the terms of hy and hz beside those of its engine's hx.
+        Vector3::new(
+            (c2 * p + c1 * r + c4 * hx - c3 * hz) * q + c3 * (roll + hy * r) + c4 * (yaw - hy * p),
+            (c5 * p - c7 * hx) * r + c6 * (r * r - p * p) + c7 * (pitch + hz * p),
+            (c8 * p - c2 * r + c9 * hx - c4 * hz) * q + c4 * (roll + hy * r) + c9 * (yaw - hy * p),
+        )
+    }
+}
+
+/// Mass and inertia.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MassProperties {
+    /// kg.
+    pub mass: f64,
+    pub inertia: Inertia,
+}
+
+/// The rigid body's rates under a load, and what an accelerometer at the c.g. reads.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Accelerations {
+    pub rates: RigidBodyRates,
+    /// Every force but gravity over the mass, body axes, m/s² (−g along z in level flight,
+    /// in hover and at rest on the ground).
+    pub specific_force: Vector3<f64>,
+}
+
+impl RigidBody {
+    /// Altitude of the c.g., m (positive up).
+    #[inline]
+    pub fn altitude(&self) -> f64 {
+        -self.pos_ned.z
+    }
+
+    /// The body-to-NED rotation matrix, computed once per evaluation.
+    #[inline]
+    pub fn to_ned(&self) -> Matrix3<f64> {
+        self.attitude.to_rotation_matrix().into_inner()
+    }
+
+    /// Velocity over the ground, NED, m/s.
+    #[inline]
+    pub fn ground_velocity(&self) -> Vector3<f64> {
+        self.attitude * self.vel_body
+    }
+
+    /// The air-relative velocity in body axes: ground velocity less the wind (`wind_ned`, the
+    /// air mass's velocity over the ground, NED, m/s).
+    #[inline]
+    pub fn air_velocity(&self, wind_ned: &Vector3<f64>) -> Vector3<f64> {
+        self.vel_body - self.attitude.inverse_transform_vector(wind_ned)
+    }
+
+    /// The rates under `load` (body axes, gravity excluded) with rotors of angular momentum
+    /// `rotor` aboard, in gravity `g` (m/s², along NED z); `to_ned` is [`RigidBody::to_ned`].
+    ///
+    /// The translational equation is for the ground velocity in body axes, `v̇ = F/m + q⁻¹ g
+    /// − ω × v`; the rotational one is [`Inertia::angular_acceleration`].
+    #[inline]
+    pub fn accelerations(
+        &self,
+        to_ned: &Matrix3<f64>,
+        load: &Load,
+        rotor: &Vector3<f64>,
+        body: &MassProperties,
+        g: f64,
+    ) -> Accelerations {
+        let specific_force = load.force / body.mass;
+        // Gravity (0, 0, g) in NED, into body axes: g times the last row of the body-to-NED matrix.
+        let gravity_body = Vector3::new(to_ned[(2, 0)], to_ned[(2, 1)], to_ned[(2, 2)]) * g;
+        Accelerations {
+            rates: RigidBodyRates {
+                pos_ned: to_ned * self.vel_body,
+                vel_body: specific_force + gravity_body - self.omega.cross(&self.vel_body),
+                attitude: quaternion_rate(&self.attitude, &self.omega),
+                omega: body
+                    .inertia
+                    .angular_acceleration(&self.omega, &load.moment, rotor),
+            },
+            specific_force,
+        }
+    }
+
+    pub fn is_finite(&self) -> bool {
+        self.pos_ned
+            .iter()
+            .chain(self.vel_body.iter())
+            .chain(self.attitude.coords.iter())
+            .chain(self.omega.iter())
+            .all(|v| v.is_finite())
+    }
+}
+
+/// Body-axis velocity (u, v, w) of airspeed `vt`, angle of attack `alpha` and sideslip `beta`.
+#[inline]
+pub fn body_velocity(vt: f64, alpha: f64, beta: f64) -> Vector3<f64> {
+    let (sa, ca) = alpha.sin_cos();
+    let (sb, cb) = beta.sin_cos();
+    Vector3::new(vt * ca * cb, vt * sb, vt * sa * cb)
+}
+
+/// Airspeed, angle of attack and sideslip `(vt, alpha, beta)` of a body-axis air velocity:
+/// `alpha = atan2(w, u)`, `beta = atan2(v, √(u² + w²))`. All three are 0 at zero airspeed. A
+/// ducted fan reads them as an aeroplane would: in a vertical climb alpha is −90°.
+#[inline]
+pub fn air_angles(v_air: &Vector3<f64>) -> (f64, f64, f64) {
+    let uw = (v_air.x * v_air.x + v_air.z * v_air.z).sqrt();
+    let vt = (uw * uw + v_air.y * v_air.y).sqrt();
+    let alpha = v_air.z.atan2(v_air.x);
+    // beta = asin(v / vt), as an atan2: no domain to leave by rounding, and cheaper here.
+    let beta = v_air.y.atan2(uw);
+    (vt, alpha, beta)
+}
+
+/// The rates `(vt_dot, alpha_dot, beta_dot)` of the air angles of a body-axis air velocity
+/// and its rate. Singular at `vt = 0` and `u² + w² = 0`.
+#[inline]
+pub fn air_angle_rates(v_air: &Vector3<f64>, v_air_dot: &Vector3<f64>) -> (f64, f64, f64) {
+    let (u, v, w) = (v_air.x, v_air.y, v_air.z);
+    let (u_dot, v_dot, w_dot) = (v_air_dot.x, v_air_dot.y, v_air_dot.z);
+    let vt = v_air.norm();
+    let uw2 = u * u + w * w;
+    let vt_dot = v_air.dot(v_air_dot) / vt;
+    let alpha_dot = (u * w_dot - w * u_dot) / uw2;
+    // (vt v̇ − v vṫ) cos β / (u² + w²), with cos β = √(u² + w²) / vt
+    let beta_dot = (vt * v_dot - v * vt_dot) / (vt * uw2.sqrt());
+    (vt_dot, alpha_dot, beta_dot)
+}
+
+/// How many [`standard_outputs`] there are.
+pub const STANDARD_OUTPUT_COUNT: usize = 21;
+
+/// The outputs of every plant, in this order: `vt, alpha, beta` (of the air-relative velocity
+/// `v_air`), `phi, theta, psi`, `p, q, r`, `pos_n, pos_e, h`, `vel_n, vel_e, vel_d` (ground
+/// velocity), `u, v, w` (`v_air`), `ax, ay, az` (the specific force).
+pub fn standard_outputs(
+    x: &RigidBody,
+    v_air: &Vector3<f64>,
+    specific_force: &Vector3<f64>,
+) -> [f64; STANDARD_OUTPUT_COUNT] {
+    let (vt, alpha, beta) = air_angles(v_air);
+    let euler = Euler::from_quaternion(&x.attitude);
+    let vel_ned = x.ground_velocity();
+    [
+        vt,
+        alpha,
+        beta,
+        euler.phi,
+        euler.theta,
+        euler.psi,
+        x.omega.x,
+        x.omega.y,
+        x.omega.z,
+        x.pos_ned.x,
+        x.pos_ned.y,
+        x.altitude(),
+        vel_ned.x,
+        vel_ned.y,
+        vel_ned.z,
+        v_air.x,
+        v_air.y,
+        v_air.z,
+        specific_force.x,
+        specific_force.y,
+        specific_force.z,
+    ]
+}
+
+/// The names of the [`standard_outputs`], in their order: a plant declares them in this
+/// order, one after the other.
+pub const STANDARD_OUTPUT_NAMES: [&str; STANDARD_OUTPUT_COUNT] = [
+    "vt", "alpha", "beta", "phi", "theta", "psi", "p", "q", "r", "pos_n", "pos_e", "h", "vel_n",
+    "vel_e", "vel_d", "u", "v", "w", "ax", "ay", "az",
+];
+
+/// Writes the [`standard_outputs`] to the variables from `first` on.
+pub fn write_standard_outputs(
+    values: &mut Values,
+    first: impl Into<u32>,
+    x: &RigidBody,
+    v_air: &Vector3<f64>,
+    specific_force: &Vector3<f64>,
+) {
+    let first = first.into();
+    for (vr, value) in (first..).zip(standard_outputs(x, v_air, specific_force)) {
+        values.set_real(vr, value);
+    }
+}
+
+/// Whether `variables` declare the [`standard_outputs`] from `first` on, in their order.
+pub fn check_standard_outputs(variables: &[Variable], first: impl Into<u32>) -> Result<(), String> {
+    let first = first.into() as usize;
+    let declared: Vec<&str> = variables
+        .iter()
+        .skip(first)
+        .take(STANDARD_OUTPUT_COUNT)
+        .map(|v| v.name)
+        .collect();
+    if declared == STANDARD_OUTPUT_NAMES {
+        Ok(())
+    } else {
+        Err(format!(
+            "from value reference {first} on: {declared:?}, not {STANDARD_OUTPUT_NAMES:?}"
+        ))
+    }
+}
+
+/// A plant's state: its rigid body and the plant's own states (engine, servos, rotor, ...).
+pub trait PlantState: Copy {
+    /// The rates of the whole state.
+    type Rates: Copy + Add<Output = Self::Rates> + Mul<f64, Output = Self::Rates>;
+    fn body(&self) -> &RigidBody;
+    fn body_mut(&mut self) -> &mut RigidBody;
+    fn body_rates(rates: &Self::Rates) -> &RigidBodyRates;
+    fn body_rates_mut(rates: &mut Self::Rates) -> &mut RigidBodyRates;
+    /// This state with the rigid body `body` and every other state advanced by `h · rates`.
+    fn advanced_with(&self, body: RigidBody, rates: &Self::Rates, h: f64) -> Self;
+}
+
+/// A plant's state as RK4 carries it: the attitude also as the raw quaternion that the stages
+/// take slightly off the unit sphere (the plant's physics sees it normalized); back on the
+/// sphere after every step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Integrated<S> {
+    pub state: S,
+    quaternion: Quaternion<f64>,
+}
+
+impl<S: PlantState> OdeState for Integrated<S> {
+    type Derivative = S::Rates;
+    #[inline]
+    fn advanced(&self, d: &S::Rates, h: f64) -> Self {
+        let (x, dx) = (self.state.body(), S::body_rates(d));
+        let quaternion = self.quaternion + dx.attitude * h;
+        let body = RigidBody {
+            pos_ned: x.pos_ned + dx.pos_ned * h,
+            vel_body: x.vel_body + dx.vel_body * h,
+            attitude: UnitQuaternion::from_quaternion(quaternion),
+            omega: x.omega + dx.omega * h,
+        };
+        Integrated {
+            state: self.state.advanced_with(body, d, h),
+            quaternion,
+        }
+    }
+}
+
+/// How many numbers [`Integrated::save_body`] writes.
+pub const SAVED_BODY_LEN: usize = 13;
+
+impl<S: PlantState> Integrated<S> {
+    pub fn new(state: S) -> Self {
+        Integrated {
+            state,
+            quaternion: *state.body().attitude.quaternion(),
+        }
+    }
+
+    /// One RK4 step of `h` of the plant's derivative `f`, back on the unit sphere.
+    #[inline]
+    pub fn step(&self, h: f64, f: impl Fn(&S) -> S::Rates) -> Self {
+        let mut x = rk4_step(self, h, |x| {
+            let mut d = f(&x.state);
+            // The kinematics of the raw quaternion: q̇ = ½ q ⊗ ω is linear in q.
+            S::body_rates_mut(&mut d).attitude *= x.quaternion.norm();
+            d
+        });
+        let body = x.state.body_mut();
+        body.attitude = UnitQuaternion::from_quaternion(x.quaternion);
+        x.quaternion = *body.attitude.quaternion();
+        x
+    }
+
+    /// Whether the state, as integrated, is finite.
+    pub fn body_is_finite(&self) -> bool {
+        self.state.body().is_finite() && self.quaternion.coords.iter().all(|v| v.is_finite())
+    }
+
+    /// The rigid body's part of a saved state: position, velocity, the attitude quaternion
+    /// (i, j, k, w) and the rates.
+    pub fn save_body(&self) -> [f64; SAVED_BODY_LEN] {
+        let x = self.state.body();
+        let mut n = [0.0; SAVED_BODY_LEN];
+        for (slot, v) in n.iter_mut().zip(
+            x.pos_ned
+                .iter()
+                .chain(x.vel_body.iter())
+                .chain(self.quaternion.coords.iter())
+                .chain(x.omega.iter()),
+        ) {
+            *slot = *v;
+        }
+        n
+    }
+}
+
+/// The rigid body of a saved state (what [`Integrated::save_body`] wrote), refused if it is
+/// not finite or its attitude not a unit quaternion.
+pub fn load_body(n: &[f64; SAVED_BODY_LEN]) -> Result<RigidBody, String> {
+    if n.iter().any(|v| !v.is_finite()) {
+        return Err("the saved rigid body holds a non-finite number".into());
+    }
+    // coords are (i, j, k, w)
+    let attitude = Quaternion::new(n[9], n[6], n[7], n[8]);
+    if (attitude.norm() - 1.0).abs() > 1e-6 {
+        return Err("the saved attitude is not a unit quaternion".into());
+    }
+    Ok(RigidBody {
+        pos_ned: Vector3::new(n[0], n[1], n[2]),
+        vel_body: Vector3::new(n[3], n[4], n[5]),
+        attitude: UnitQuaternion::new_unchecked(attitude),
+        omega: Vector3::new(n[10], n[11], n[12]),
+    })
+}
+
+/// A bare rigid body is a plant with no states of its own.
+impl PlantState for RigidBody {
+    type Rates = RigidBodyRates;
+    fn body(&self) -> &RigidBody {
+        self
+    }
+    fn body_mut(&mut self) -> &mut RigidBody {
+        self
+    }
+    fn body_rates(rates: &RigidBodyRates) -> &RigidBodyRates {
+        rates
+    }
+    fn body_rates_mut(rates: &mut RigidBodyRates) -> &mut RigidBodyRates {
+        rates
+    }
+    fn advanced_with(&self, body: RigidBody, _: &RigidBodyRates, _: f64) -> Self {
+        body
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Matrix3;
+
+    fn tensor(jx: f64, jy: f64, jz: f64, jxz: f64) -> Matrix3<f64> {
+        Matrix3::new(jx, 0.0, -jxz, 0.0, jy, 0.0, -jxz, 0.0, jz)
+    }
+
+    #[test]
+    fn eulers_equations_hold_with_a_product_of_inertia_and_a_rotor() {
+        let (jx, jy, jz, jxz) = (1.3, 7.5, 8.4, 0.13);
+        let inertia = Inertia::new(jx, jy, jz, jxz);
+        let j = tensor(jx, jy, jz, jxz);
+        let omega = Vector3::new(0.7, -0.8, 0.9);
+        let moment = Vector3::new(3.0, -2.0, 0.5);
+        let rotor = Vector3::new(0.4, -0.1, 0.25);
+        let omega_dot = inertia.angular_acceleration(&omega, &moment, &rotor);
+        // J ω̇ = M − ω × (J ω + h)
+        let residual = j * omega_dot - (moment - omega.cross(&(j * omega + rotor)));
+        assert!(residual.amax() < 1e-14, "{residual}");
+    }
+
+    #[test]
+    fn without_a_product_of_inertia_the_axes_decouple_into_the_principal_form() {
+        let (ix, iy, iz) = (0.0309, 0.0309, 0.0185);
+        let inertia = Inertia::new(ix, iy, iz, 0.0);
+        assert_eq!((inertia.c2, inertia.c4, inertia.c6), (0.0, 0.0, 0.0));
+        let omega = Vector3::new(0.2, -0.3, 1.1);
+        let moment = Vector3::new(0.01, 0.02, -0.03);
+        let acc = inertia.angular_acceleration(&omega, &moment, &Vector3::zeros());
+        let (p, q, r) = (omega.x, omega.y, omega.z);
+        let principal = Vector3::new(
+            (moment.x - q * r * (iz - iy)) / ix,
+            (moment.y - p * r * (ix - iz)) / iy,
+            (moment.z - p * q * (iy - ix)) / iz,
+        );
+        assert!((acc - principal).amax() < 1e-14, "{acc} vs {principal}");
+    }
+
+    #[test]
+    fn a_force_at_a_point_has_the_moment_r_cross_f() {
+        let load = Load::at(Vector3::new(0.0, 0.0, 0.2), Vector3::new(1.0, 0.0, 0.0));
+        assert_eq!(load.moment, Vector3::new(0.0, 0.2, 0.0));
+        let sum = load + Load::at(Vector3::new(0.0, 1.0, 0.0), Vector3::new(0.0, 0.0, 2.0));
+        assert_eq!(sum.force, Vector3::new(1.0, 0.0, 2.0));
+        assert_eq!(sum.moment, Vector3::new(2.0, 0.2, 0.0));
+    }
+
+    fn tumbling() -> RigidBody {
+        RigidBody {
+            pos_ned: Vector3::new(10.0, -5.0, -100.0),
+            vel_body: Vector3::new(3.0, 1.0, -2.0),
+            attitude: Euler::new(0.3, -0.4, 2.0).to_quaternion(),
+            omega: Vector3::new(0.3, 2.0, 0.1),
+        }
+    }
+
+    #[test]
+    fn in_free_fall_the_body_falls_at_g_and_tumbles_keeping_its_angular_momentum() {
+        let (jx, jy, jz, jxz) = (2.0, 3.0, 4.0, 0.3);
+        let body = MassProperties {
+            mass: 5.0,
+            inertia: Inertia::new(jx, jy, jz, jxz),
+        };
+        let j = tensor(jx, jy, jz, jxz);
+        let g = 9.80665;
+        let start = tumbling();
+        let momentum = |x: &RigidBody| x.attitude * (j * x.omega);
+        let energy = |x: &RigidBody| 0.5 * x.omega.dot(&(j * x.omega));
+        let mut x = Integrated::new(start);
+        let (h, n) = (0.001, 2000);
+        for _ in 0..n {
+            x = x.step(h, |b| {
+                b.accelerations(&b.to_ned(), &Load::ZERO, &Vector3::zeros(), &body, g)
+                    .rates
+            });
+        }
+        let t = h * n as f64;
+        let end = &x.state;
+        // the c.g. follows the parabola, whatever the tumbling
+        let v0 = start.ground_velocity();
+        let expected = start.pos_ned + v0 * t + Vector3::new(0.0, 0.0, 0.5 * g * t * t);
+        assert!(
+            (end.pos_ned - expected).amax() < 1e-9,
+            "{}",
+            end.pos_ned - expected
+        );
+        let v = end.ground_velocity() - v0 - Vector3::new(0.0, 0.0, g * t);
+        assert!(v.amax() < 1e-9, "{v}");
+        // torque-free: the angular momentum in NED and the rotational energy stay
+        assert!((momentum(end) - momentum(&start)).amax() < 1e-9);
+        assert!((energy(end) - energy(&start)).abs() < 1e-9);
+        assert!((end.attitude.norm() - 1.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn a_saved_body_loads_as_it_was_and_a_bad_one_is_refused() {
+        let x = Integrated::new(tumbling());
+        let saved = x.save_body();
+        assert_eq!(Integrated::new(load_body(&saved).unwrap()), x);
+        let mut bad = saved;
+        bad[6] += 0.1;
+        assert!(load_body(&bad).unwrap_err().contains("unit quaternion"));
+        bad = saved;
+        bad[0] = f64::NAN;
+        assert!(load_body(&bad).unwrap_err().contains("non-finite"));
+    }
+
+    #[test]
+    fn air_angles_invert_body_velocity() {
+        let v = body_velocity(150.0, 0.3, -0.2);
+        let (vt, alpha, beta) = air_angles(&v);
+        assert!(
+            (vt - 150.0).abs() < 1e-12 && (alpha - 0.3).abs() < 1e-15 && (beta + 0.2).abs() < 1e-15
+        );
+        assert_eq!(air_angles(&Vector3::zeros()), (0.0, 0.0, 0.0));
+        // climbing vertically, a ducted fan's air comes from above: alpha −90°
+        let (_, alpha, _) = air_angles(&Vector3::new(0.0, 0.0, -2.0));
+        assert_eq!(alpha, -std::f64::consts::FRAC_PI_2);
+    }
+
+    #[test]
+    fn air_angle_rates_match_finite_differences() {
+        let v = body_velocity(150.0, 0.3, -0.2);
+        let v_dot = Vector3::new(3.0, -5.0, 7.0);
+        let h = 1e-6;
+        let ahead = air_angles(&(v + v_dot * h));
+        let behind = air_angles(&(v - v_dot * h));
+        let (vt_dot, alpha_dot, beta_dot) = air_angle_rates(&v, &v_dot);
+        assert!((vt_dot - (ahead.0 - behind.0) / (2.0 * h)).abs() < 1e-7);
+        assert!((alpha_dot - (ahead.1 - behind.1) / (2.0 * h)).abs() < 1e-9);
+        assert!((beta_dot - (ahead.2 - behind.2) / (2.0 * h)).abs() < 1e-9);
+    }
+
+    #[test]
+    fn the_standard_outputs_are_the_body_in_its_named_order() {
+        let x = tumbling();
+        let wind = Vector3::new(-3.0, 1.0, 0.0);
+        let v_air = x.air_velocity(&wind);
+        let force = Vector3::new(0.1, 0.2, -9.8);
+        let out = standard_outputs(&x, &v_air, &force);
+        let at = |name: &str| {
+            out[STANDARD_OUTPUT_NAMES
+                .iter()
+                .position(|n| *n == name)
+                .unwrap()]
+        };
+        let euler = Euler::from_quaternion(&x.attitude);
+        assert_eq!(
+            (at("phi"), at("theta"), at("psi")),
+            (euler.phi, euler.theta, euler.psi)
+        );
+        assert_eq!(at("h"), 100.0);
+        assert_eq!((at("u"), at("v"), at("w")), (v_air.x, v_air.y, v_air.z));
+        assert_eq!(at("q"), 2.0);
+        assert_eq!(at("az"), -9.8);
+        let ground = Vector3::new(at("vel_n"), at("vel_e"), at("vel_d"));
+        assert!((ground - (x.attitude * v_air + wind)).amax() < 1e-14);
+        assert!((at("vt") - v_air.norm()).abs() < 1e-14);
+    }
+}
