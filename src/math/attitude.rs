@@ -7,7 +7,7 @@
 //! The quaternion is the state because Euler kinematics are singular at `theta = ±90°`
 //! (a vertical climb must keep flying); Euler angles are outputs.
 
-use std::f64::consts::{FRAC_PI_2, PI};
+use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
@@ -74,15 +74,18 @@ impl Euler {
     }
 }
 
-/// An angle in [-2π, 2π] brought into (-π, π].
+/// `angle` brought into (-π, π] (the convention of every heading and angle output).
 #[inline]
-fn wrap_pi(angle: f64) -> f64 {
-    if angle > PI {
-        angle - 2.0 * PI
-    } else if angle <= -PI {
-        angle + 2.0 * PI
+pub fn wrap_pi(angle: f64) -> f64 {
+    if angle > -PI && angle <= PI {
+        return angle;
+    }
+    let wrapped = angle - TAU * ((angle + PI) / TAU).floor();
+    // floor puts -π at -π: it belongs at +π
+    if wrapped <= -PI {
+        wrapped + TAU
     } else {
-        angle
+        wrapped
     }
 }
 
@@ -147,6 +150,22 @@ mod tests {
                     assert!(angle_diff(back.psi, psi) < 1e-12, "{e:?} -> {back:?}");
                 }
             }
+        }
+    }
+
+    #[test]
+    fn wrapping_keeps_angles_in_the_half_open_interval() {
+        assert_eq!(wrap_pi(PI), PI);
+        assert_eq!(wrap_pi(-PI), PI);
+        assert_eq!(wrap_pi(0.25), 0.25);
+        assert!((wrap_pi(3.0 * PI / 2.0) + PI / 2.0).abs() < 1e-15);
+        assert!((wrap_pi(-3.0 * PI / 2.0) - PI / 2.0).abs() < 1e-15);
+        assert!((wrap_pi(-7.0 * PI / 2.0) - PI / 2.0).abs() < 1e-12);
+        assert!((wrap_pi(100.5 * PI) - PI / 2.0).abs() < 1e-12);
+        // one step of 2π is exact: the Euler angles' half-angle sums need no more
+        for a in [3.5, -3.5, 6.0, -6.2, 2.0 * PI, -2.0 * PI] {
+            let expected = if a > 0.0 { a - TAU } else { a + TAU };
+            assert_eq!(wrap_pi(a), expected, "{a}");
         }
     }
 

@@ -1,5 +1,6 @@
 //! Numerical building blocks shared by the models.
 pub mod attitude;
+pub mod control;
 pub mod rigid_body;
 pub mod rk4;
 pub mod table;

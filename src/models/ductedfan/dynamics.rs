@@ -11,9 +11,10 @@
 
 use nalgebra::{Vector3, Vector4};
 
-use super::actuators::{Motor, Servo};
+use super::actuators::Motor;
 use super::ground;
 use super::params::DuctedFanParams;
+use crate::math::control::Servo;
 use crate::math::rigid_body::{
     Inertia, Load, MassProperties, PlantState, RigidBody, RigidBodyRates,
 };
@@ -143,11 +144,11 @@ impl Plant {
                 inertia: Inertia::new(params.inertia_x, params.inertia_y, params.inertia_z, 0.0),
             },
             duct_velocity_gain: params.duct_velocity_gain(),
-            servo: Servo {
-                time_constant: params.vane_time_constant,
-                limit: params.vane_limit,
-                rate_limit: params.vane_rate_limit,
-            },
+            servo: Servo::with_time_constant(
+                params.vane_time_constant,
+                params.vane_limit,
+                params.vane_rate_limit,
+            ),
             motor: Motor {
                 time_constant: params.motor_time_constant,
                 speed_max: params.rotor_speed_max,

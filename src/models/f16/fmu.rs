@@ -6,12 +6,12 @@ use std::f64::consts::{FRAC_PI_2, PI};
 use nalgebra::Vector3;
 
 use super::dynamics::{self, Airframe, Controls, State, StateDerivative};
-use super::servo::Servo;
 use super::trim::{self, TrimKind, TrimRequest};
 use crate::fmi::blob::{Reader, Writer};
 use crate::fmi::log::Severity;
 use crate::fmi::{Log, Model, ModelInfo, Values, Variable};
 use crate::math::attitude::Euler;
+use crate::math::control::Servo;
 use crate::math::rigid_body::{
     self, body_velocity, Integrated, PlantState, RigidBody, RigidBodyRates, SAVED_BODY_LEN,
 };

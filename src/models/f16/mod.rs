@@ -11,7 +11,6 @@ pub mod data;
 pub mod dynamics;
 pub mod engine;
 pub mod fmu;
-pub mod servo;
 pub mod trim;
 
 pub use fmu::F16;

@@ -1,36 +1,9 @@
-//! The attitude and velocity controller (the paper's Fig. 2, layer 4; CONTROL.md step 4): PID
+//! The attitude and velocity controller (the paper's Fig. 2, layer 4; `docs/control.md`): PID
 //! loops from the load-factor, bank and airspeed commands to elevator, aileron, rudder and
 //! throttle. Every integrator has anti-windup; every command is limited to what its servo
 //! can follow.
 
-/// An integrator that stops integrating while the command it feeds is saturated in the
-/// direction the error would push it (conditional integration), and is bounded.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Integrator {
-    pub value: f64,
-}
-
-impl Integrator {
-    /// Integrates `rate` over `dt` unless `saturated_in` (the sign of the saturation the
-    /// command is in, 0 if none) has the same sign as the change.
-    pub fn update(&mut self, rate: f64, dt: f64, saturated_in: f64, limit: f64) {
-        if rate * saturated_in <= 0.0 {
-            self.value = (self.value + rate * dt).clamp(-limit, limit);
-        }
-    }
-}
-
-/// Clamps `command` to ±`limit` around zero or to [lo, hi], returning the command and the
-/// sign of the saturation (+1 at the upper limit, −1 at the lower, 0 inside).
-pub fn saturate(command: f64, lo: f64, hi: f64) -> (f64, f64) {
-    if command > hi {
-        (hi, 1.0)
-    } else if command < lo {
-        (lo, -1.0)
-    } else {
-        (command, 0.0)
-    }
-}
+use crate::math::control::{saturate, Integrator};
 
 // The gains and the inputs are declared with the FMU's variables (names, units, defaults).
 pub use super::autopilot_fmu::{Gains, Inputs};
@@ -57,27 +30,56 @@ pub struct Commands {
 pub fn step(state: &mut State, u: &Inputs, gains: &Gains, dt: f64) -> Commands {
     // Pitch: more load factor needs nose up, which is negative elevator.
     let nz_error = u.nz_cmd - u.nz;
-    let elevator = u.trim_elevator - gains.nz_kp * nz_error - state.nz_integral.value + gains.pitch_damping * u.q;
-    let (elevator, elevator_saturation) = saturate(elevator, -gains.elevator_limit, gains.elevator_limit);
+    let elevator = u.trim_elevator - gains.nz_kp * nz_error - state.nz_integral.value
+        + gains.pitch_damping * u.q;
+    let (elevator, elevator_saturation) =
+        saturate(elevator, -gains.elevator_limit, gains.elevator_limit);
     // The integral enters with a minus sign: it winds toward the limit it is pushing into.
-    state.nz_integral.update(gains.nz_ki * nz_error, dt, -elevator_saturation, gains.elevator_limit);
+    state.nz_integral.update(
+        gains.nz_ki * nz_error,
+        dt,
+        -1.0,
+        elevator_saturation,
+        gains.elevator_limit,
+    );
 
     // Roll: bank error → roll-rate command → aileron (+aileron rolls left).
-    let roll_rate_cmd = (gains.bank_gain * u.bank_error).clamp(-gains.roll_rate_limit, gains.roll_rate_limit);
-    let (aileron, _) = saturate(-gains.roll_rate_kp * (roll_rate_cmd - u.p), -gains.aileron_limit, gains.aileron_limit);
+    let roll_rate_cmd =
+        (gains.bank_gain * u.bank_error).clamp(-gains.roll_rate_limit, gains.roll_rate_limit);
+    let (aileron, _) = saturate(
+        -gains.roll_rate_kp * (roll_rate_cmd - u.p),
+        -gains.aileron_limit,
+        gains.aileron_limit,
+    );
 
     // Yaw: sideslip to zero (+rudder yaws left, which raises β), yaw damper on washed-out r.
     state.yaw_rate_lowpass += (u.r - state.yaw_rate_lowpass) * (dt / gains.yaw_washout).min(1.0);
     let washed_out = u.r - state.yaw_rate_lowpass;
-    let (rudder, _) = saturate(-gains.beta_kp * u.beta + gains.yaw_damping * washed_out, -gains.rudder_limit, gains.rudder_limit);
+    let (rudder, _) = saturate(
+        -gains.beta_kp * u.beta + gains.yaw_damping * washed_out,
+        -gains.rudder_limit,
+        gains.rudder_limit,
+    );
 
     // Speed: PI on airspeed around the trim throttle.
     let speed_error = u.vt_cmd - u.vt;
     let throttle = u.trim_throttle + gains.speed_kp * speed_error + state.speed_integral.value;
     let (throttle, throttle_saturation) = saturate(throttle, 0.0, 1.0);
-    state.speed_integral.update(gains.speed_ki * speed_error, dt, throttle_saturation, 1.0);
+    state.speed_integral.update(
+        gains.speed_ki * speed_error,
+        dt,
+        1.0,
+        throttle_saturation,
+        1.0,
+    );
 
-    Commands { throttle, elevator, aileron, rudder, roll_rate_cmd }
+    Commands {
+        throttle,
+        elevator,
+        aileron,
+        rudder,
+        roll_rate_cmd,
+    }
 }
 
 #[cfg(test)]
@@ -102,39 +104,92 @@ mod tests {
     };
 
     fn trimmed() -> Inputs {
-        Inputs { nz_cmd: 1.0, nz: 1.0, vt_cmd: 150.0, vt: 150.0, trim_throttle: 0.2, trim_elevator: -0.01, ..Inputs::default() }
+        Inputs {
+            nz_cmd: 1.0,
+            nz: 1.0,
+            vt_cmd: 150.0,
+            vt: 150.0,
+            trim_throttle: 0.2,
+            trim_elevator: -0.01,
+            ..Inputs::default()
+        }
     }
 
     #[test]
     fn at_trim_the_commands_are_the_trim() {
         let mut s = State::default();
         let c = step(&mut s, &trimmed(), &GAINS, 0.01);
-        assert_eq!((c.throttle, c.elevator, c.aileron, c.rudder), (0.2, -0.01, 0.0, 0.0));
+        assert_eq!(
+            (c.throttle, c.elevator, c.aileron, c.rudder),
+            (0.2, -0.01, 0.0, 0.0)
+        );
     }
 
     #[test]
     fn each_axis_pushes_the_right_way() {
         let mut s = State::default();
-        let c = step(&mut s, &Inputs { nz_cmd: 2.0, ..trimmed() }, &GAINS, 0.01);
+        let c = step(
+            &mut s,
+            &Inputs {
+                nz_cmd: 2.0,
+                ..trimmed()
+            },
+            &GAINS,
+            0.01,
+        );
         assert!(c.elevator < -0.01, "more g: nose up, negative elevator");
-        let c = step(&mut State::default(), &Inputs { bank_error: 0.5, ..trimmed() }, &GAINS, 0.01);
-        assert!(c.aileron < 0.0 && c.roll_rate_cmd > 0.0, "roll right: negative aileron");
-        let c = step(&mut State::default(), &Inputs { beta: 0.05, ..trimmed() }, &GAINS, 0.01);
+        let c = step(
+            &mut State::default(),
+            &Inputs {
+                bank_error: 0.5,
+                ..trimmed()
+            },
+            &GAINS,
+            0.01,
+        );
+        assert!(
+            c.aileron < 0.0 && c.roll_rate_cmd > 0.0,
+            "roll right: negative aileron"
+        );
+        let c = step(
+            &mut State::default(),
+            &Inputs {
+                beta: 0.05,
+                ..trimmed()
+            },
+            &GAINS,
+            0.01,
+        );
         assert!(c.rudder < 0.0, "sideslip right: yaw right, negative rudder");
-        let c = step(&mut State::default(), &Inputs { vt: 140.0, ..trimmed() }, &GAINS, 0.01);
+        let c = step(
+            &mut State::default(),
+            &Inputs {
+                vt: 140.0,
+                ..trimmed()
+            },
+            &GAINS,
+            0.01,
+        );
         assert!(c.throttle > 0.2);
     }
 
     #[test]
     fn saturated_commands_do_not_wind_up_their_integrators() {
         let mut s = State::default();
-        let big = Inputs { nz_cmd: 9.0, vt_cmd: 300.0, ..trimmed() };
+        let big = Inputs {
+            nz_cmd: 9.0,
+            vt_cmd: 300.0,
+            ..trimmed()
+        };
         for _ in 0..10_000 {
             let c = step(&mut s, &big, &GAINS, 0.01);
             assert!(c.elevator >= -GAINS.elevator_limit && c.throttle <= 1.0);
         }
         // Once the demand is gone the commands leave the limits at once.
         let c = step(&mut s, &trimmed(), &GAINS, 0.01);
-        assert!(c.elevator > -GAINS.elevator_limit && c.throttle < 1.0, "{c:?}");
+        assert!(
+            c.elevator > -GAINS.elevator_limit && c.throttle < 1.0,
+            "{c:?}"
+        );
     }
 }

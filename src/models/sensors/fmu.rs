@@ -5,9 +5,10 @@
 //! parameters `x_lag`, `x_bias`, `x_noise`, all in one variable table (grouped by kind, so the
 //! value reference of kind k of channel c is `GLOBALS + k·CHANNELS + c`).
 
-use super::{lag, wrap_angle, NormalStream};
+use super::{lag, NormalStream};
 use crate::fmi::blob::{Reader, Writer};
 use crate::fmi::{Log, Model, ModelInfo, Values, Variable};
+use crate::math::attitude::wrap_pi;
 
 macro_rules! sensor_channels {
     ($($channel:ident: $name:literal, $unit:literal, $what:literal, $wraps:literal;)*) => {
@@ -175,7 +176,7 @@ impl Sensors {
             };
             let measured = y + c.bias + noise;
             *held = if c.wraps {
-                wrap_angle(measured)
+                wrap_pi(measured)
             } else {
                 measured
             };

@@ -14,18 +14,9 @@ pub mod fmu;
 
 pub use fmu::Sensors;
 
-use std::f64::consts::{PI, TAU};
+use std::f64::consts::TAU;
 
-/// `angle` in (-π, π].
-pub fn wrap_angle(angle: f64) -> f64 {
-    let wrapped = angle - TAU * ((angle + PI) / TAU).floor();
-    // floor puts -π at -π; the convention (and the F16's psi output) is (-π, π].
-    if wrapped <= -PI {
-        wrapped + TAU
-    } else {
-        wrapped
-    }
-}
+use crate::math::attitude::wrap_pi;
 
 /// A first-order lag `τ ẏ = u − y` advanced by `dt` with `u` held: exact, for any `dt`.
 /// `τ = 0` is no lag (the output follows the input at once). For an angle that wraps, the lag
@@ -37,7 +28,7 @@ pub fn lag(y: f64, u: f64, tau: f64, dt: f64, wraps: bool) -> f64 {
     }
     let approach = -(-dt / tau).exp_m1(); // 1 − e^(−dt/τ), accurate for dt ≪ τ
     if wraps {
-        wrap_angle(y + approach * wrap_angle(u - y))
+        wrap_pi(y + approach * wrap_pi(u - y))
     } else {
         y + approach * (u - y)
     }
@@ -88,15 +79,6 @@ impl NormalStream {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn wrapping_keeps_angles_in_the_half_open_interval() {
-        assert_eq!(wrap_angle(PI), PI);
-        assert_eq!(wrap_angle(-PI), PI);
-        assert!((wrap_angle(3.0 * PI / 2.0) + PI / 2.0).abs() < 1e-15);
-        assert!((wrap_angle(-7.0 * PI / 2.0) - PI / 2.0).abs() < 1e-12);
-        assert_eq!(wrap_angle(0.25), 0.25);
-    }
 
     #[test]
     fn the_lag_is_exact_for_a_held_input_whatever_the_step() {

@@ -38,49 +38,8 @@
 //! Every integrator stops while the command it feeds is saturated in the direction it would
 //! push (conditional integration), and is bounded.
 
-use std::f64::consts::PI;
-
-/// An integrator that holds while the command it feeds is saturated in the direction the
-/// integration would push it, and stays within ±limit.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Integrator {
-    pub value: f64,
-}
-
-impl Integrator {
-    /// Integrates `rate` over `dt` unless the command is saturated (`saturated_in`, +1 at the
-    /// upper limit, −1 at the lower, 0 inside) in the direction in which `rate` moves it;
-    /// `sign` is how the integrator enters the command (+1 or −1).
-    pub fn update(&mut self, rate: f64, dt: f64, sign: f64, saturated_in: f64, limit: f64) {
-        if rate * sign * saturated_in <= 0.0 {
-            self.value = (self.value + rate * dt).clamp(-limit, limit);
-        }
-    }
-}
-
-/// `x` clamped to [lo, hi] with the side it was clamped at: +1 upper, −1 lower, 0 inside.
-pub fn saturate(x: f64, lo: f64, hi: f64) -> (f64, f64) {
-    if x > hi {
-        (hi, 1.0)
-    } else if x < lo {
-        (lo, -1.0)
-    } else {
-        (x, 0.0)
-    }
-}
-
-/// An angle brought into (−π, π].
-pub fn wrap_pi(angle: f64) -> f64 {
-    if angle > -PI && angle <= PI {
-        return angle;
-    }
-    let a = (angle + PI).rem_euclid(2.0 * PI) - PI;
-    if a <= -PI {
-        a + 2.0 * PI
-    } else {
-        a
-    }
-}
+use crate::math::attitude::wrap_pi;
+use crate::math::control::{saturate, Integrator};
 
 /// Gains and limits of one attitude axis.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -361,6 +320,7 @@ pub fn step(state: &mut State, u: &Inputs, g: &Gains, dt: f64) -> Commands {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::f64::consts::PI;
 
     const DEG: f64 = PI / 180.0;
 
@@ -660,10 +620,6 @@ mod tests {
 
     #[test]
     fn the_yaw_error_is_wrapped_the_short_way_round() {
-        assert!((wrap_pi(3.0 * PI / 2.0) + PI / 2.0).abs() < 1e-12);
-        assert!((wrap_pi(-3.0 * PI / 2.0) - PI / 2.0).abs() < 1e-12);
-        assert_eq!(wrap_pi(PI), PI);
-        assert_eq!(wrap_pi(-PI), PI);
         // heading 170°, command -170°: turn right by 20°, not left by 340°
         let u = Inputs {
             psi: 170.0 * DEG,
@@ -755,5 +711,78 @@ mod tests {
             0.01,
         );
         assert!(c.rotor_speed == 1400.0, "{c:?}");
+    }
+}
+
+/// VtolAttitude's defaults are the default DuctedFan's numbers: its motor, limits and gravity,
+/// and the feed-forward gains of its hover.
+#[cfg(test)]
+mod defaults_match_the_default_ducted_fan {
+    use super::super::attitude_fmu::V;
+    use crate::fmi::Values;
+    use crate::models::ductedfan::params::DuctedFanParams;
+
+    const D: DuctedFanParams = DuctedFanParams::DEFAULT;
+
+    fn start(v: V) -> f64 {
+        Values::start(V::VARIABLES).real(v)
+    }
+
+    /// Whether `printed` is `exact` to its last printed digit (`half_unit`: half of it).
+    fn rounds_to(exact: f64, printed: f64, half_unit: f64) -> bool {
+        (exact - printed).abs() <= half_unit
+    }
+
+    fn hover_speed() -> f64 {
+        (D.mass * D.gravity / D.thrust_coefficient).sqrt()
+    }
+
+    /// The pitch (or roll) moment of the vane pair per rad of δe (δa) in hover, N·m:
+    /// 2 vanes' lift ½ρ c_Lvδ v_ad² S_v at the arm z_v.
+    fn pair_moment_per_rad() -> f64 {
+        let v_ad = D.duct_velocity_gain() * hover_speed();
+        2.0 * D.vane_force_factor() * D.vane_lift_slope * v_ad * v_ad * D.vane_z
+    }
+
+    #[test]
+    fn the_plant_constants_are_the_plants() {
+        assert_eq!(start(V::MotorTimeConstant), D.motor_time_constant);
+        assert_eq!(start(V::RotorSpeedMax), D.rotor_speed_max);
+        assert_eq!(start(V::Gravity), D.gravity);
+        // 25°, which the plant gives to four digits
+        assert!(rounds_to(start(V::VaneLimit), D.vane_limit, 0.5e-4));
+        assert!(rounds_to(hover_speed(), start(V::TrimRotorSpeed), 0.5));
+    }
+
+    /// The defaults give them to two digits: within 1 % of these hover values (0.0645,
+    /// 0.0889, 8.84e-5 for 0.065, 0.089, 8.9e-5).
+    #[test]
+    fn the_feed_forward_gains_are_the_hovers() {
+        let v_ad = D.duct_velocity_gain() * hover_speed();
+        let lift_per_rad = D.vane_force_factor() * D.vane_lift_slope * v_ad * v_ad;
+        let derived = [
+            // the inlet's momentum drag ρ S_d v_ad |z_m| per m/s, cancelled by the vane pair
+            (
+                V::MomentumDragCompensation,
+                D.air_density * D.duct_area * v_ad * -D.inlet_z / pair_moment_per_rad(),
+            ),
+            // the rotor's gyroscopic couple I_th ω_hover per rad/s
+            (
+                V::GyroDecoupling,
+                D.rotor_inertia * hover_speed() / pair_moment_per_rad(),
+            ),
+            // the spin-up's reaction I_th per rad/s², cancelled by the four vanes' yaw moment
+            (
+                V::SpinUpCompensation,
+                D.rotor_inertia / (4.0 * lift_per_rad * D.vane_arm),
+            ),
+        ];
+        for (v, hover) in derived {
+            let default = start(v);
+            assert!(
+                ((default - hover) / hover).abs() < 0.01,
+                "{v:?}: {default} vs {hover}"
+            );
+        }
     }
 }

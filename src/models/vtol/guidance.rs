@@ -32,7 +32,7 @@
 
 use nalgebra::Vector2;
 
-use super::attitude::wrap_pi;
+use crate::math::attitude::wrap_pi;
 use super::mission::{Item, Mission};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
