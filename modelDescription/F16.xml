@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="F16" guid="{9d9c175c-1671-920f-3191-a1399557a1d6}" description="Stevens &amp; Lewis F-16 6-DOF nonlinear plant (NASA TP-1538 data) with servos, engine power lag, standard atmosphere, wind input and trim at initialization" version="0.1.0" generationTool="flightfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="F16" guid="{43346b5a-ba03-806d-8e90-34ca94f81724}" description="Stevens &amp; Lewis F-16 6-DOF nonlinear plant (NASA TP-1538 data) with servos, engine power lag, standard atmosphere, wind input and trim at initialization" version="0.1.0" generationTool="flightfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="F16" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -165,65 +165,65 @@
     <ScalarVariable name="beta" valueReference="38" description="Sideslip angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="mach" valueReference="39" description="Mach number" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi" valueReference="39" description="Roll angle (3-2-1 Euler)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta" valueReference="40" description="Pitch angle (3-2-1 Euler)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi" valueReference="41" description="Heading (3-2-1 Euler), in (-pi, pi]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="p" valueReference="42" description="Roll rate, body x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q" valueReference="43" description="Pitch rate, body y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="r" valueReference="44" description="Yaw rate, body z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pos_n" valueReference="45" description="Position north" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pos_e" valueReference="46" description="Position east" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="h" valueReference="47" description="Altitude (positive up)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="vel_n" valueReference="48" description="Ground velocity north" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="vel_e" valueReference="49" description="Ground velocity east" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="vel_d" valueReference="50" description="Ground velocity down" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="u" valueReference="51" description="Body-x velocity relative to the air" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="v" valueReference="52" description="Body-y velocity relative to the air" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="w" valueReference="53" description="Body-z velocity relative to the air" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="ax" valueReference="54" description="Specific force at the c.g., body x (accelerometer)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="ay" valueReference="55" description="Specific force at the c.g., body y (accelerometer)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="az" valueReference="56" description="Specific force at the c.g., body z (accelerometer; -g in level flight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="mach" valueReference="57" description="Mach number" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="qbar" valueReference="40" description="Dynamic pressure" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qbar" valueReference="58" description="Dynamic pressure" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="phi" valueReference="41" description="Roll angle (3-2-1 Euler)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
-    </ScalarVariable>
-    <ScalarVariable name="theta" valueReference="42" description="Pitch angle (3-2-1 Euler)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
-    </ScalarVariable>
-    <ScalarVariable name="psi" valueReference="43" description="Heading (3-2-1 Euler), in (-pi, pi]" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
-    </ScalarVariable>
-    <ScalarVariable name="p" valueReference="44" description="Roll rate, body x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="q" valueReference="45" description="Pitch rate, body y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="r" valueReference="46" description="Yaw rate, body z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="pos_n" valueReference="47" description="Position north" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="pos_e" valueReference="48" description="Position east" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="h" valueReference="49" description="Altitude (positive up)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="vel_n" valueReference="50" description="Ground velocity north" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="km/h"/>
-    </ScalarVariable>
-    <ScalarVariable name="vel_e" valueReference="51" description="Ground velocity east" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="km/h"/>
-    </ScalarVariable>
-    <ScalarVariable name="vel_d" valueReference="52" description="Ground velocity down" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="km/h"/>
-    </ScalarVariable>
-    <ScalarVariable name="u" valueReference="53" description="Body-x velocity relative to the air" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="km/h"/>
-    </ScalarVariable>
-    <ScalarVariable name="v" valueReference="54" description="Body-y velocity relative to the air" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="km/h"/>
-    </ScalarVariable>
-    <ScalarVariable name="w" valueReference="55" description="Body-z velocity relative to the air" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="km/h"/>
-    </ScalarVariable>
-    <ScalarVariable name="ax" valueReference="56" description="Specific force at the c.g., body x (accelerometer)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
-    </ScalarVariable>
-    <ScalarVariable name="ay" valueReference="57" description="Specific force at the c.g., body y (accelerometer)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
-    </ScalarVariable>
-    <ScalarVariable name="az" valueReference="58" description="Specific force at the c.g., body z (accelerometer; -g in level flight)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="nz" valueReference="59" description="Normal load factor -az/g (1 in level flight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
