@@ -1,6 +1,6 @@
 //! The ducted fan's parameter set, in SI.
 //!
-//! Source: `shared/ductedfan/params.json`, one coherent set for a 2.5 kg electric ducted fan
+//! Source: `docs/data.md`, one coherent set for a 2.5 kg electric ducted fan
 //! of the Yoshitani et al. layout, each value derived there (momentum theory, thin-airfoil
 //! and drag estimates, a component mass model) with published small ducted fans as anchors.
 //! The paper gives the model's structure but not its numbers ("not well adjusted to actual

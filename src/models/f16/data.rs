@@ -4,7 +4,7 @@
 //! Appendix A (Fortran subroutines CX, CY, CZ, CM, CL, CN, DLDA, DLDR, DNDA, DNDR, DAMP, THRUST,
 //! and the airframe parameters of F16), aerodynamic data from NASA TP-1538 (Nguyen et al. 1979).
 //! The values are the printed ones (they reproduce the book's check case, Table 3.5-2, and its
-//! trims, Tables 3.6-2/3.6-3); see `shared/f16/data.json` for cells where transcriptions differ.
+//! trims, Tables 3.6-2/3.6-3); see `docs/data.md` for cells where transcriptions differ.
 //!
 //! Units here are the book's: ft, slug, lbf, s; table inputs in degrees (angles, deflections),
 //! ft (altitude) or Mach; thrust in lbf. The physics is SI: [`si`] holds the exact conversion

@@ -1,4 +1,4 @@
-//! Flight-path guidance by required acceleration (the paper's Fig. 2, layers 1-3; CONTROL.md):
+//! Flight-path guidance by required acceleration (the paper's Fig. 2, layers 1-3; docs/control.md):
 //! the path's look-ahead point gives the required acceleration (L1 guidance, which holds the
 //! arc's curvature), and the specific force the wings must make for it gives the load factor and
 //! the bank angle, taken relative to the body so that a vertical climb has no singularity.
@@ -49,7 +49,7 @@ pub struct Command {
     pub projection: Projection,
 }
 
-/// The required acceleration toward the look-ahead point (CONTROL.md step 2).
+/// The required acceleration toward the look-ahead point (docs/control.md, step 2).
 /// Returns the acceleration, the look-ahead point and the path's curvature there.
 pub fn required_acceleration(
     path: &Path,
@@ -74,7 +74,8 @@ pub fn required_acceleration(
 }
 
 /// Load factor and bank error for a required acceleration and along-path acceleration
-/// (CONTROL.md step 3): f = a_req + a_t v̂ − g, its part f⊥ across the air velocity is lift.
+/// (docs/control.md, step 3): f = a_req + a_t v̂ − g; its part f⊥ across the air velocity is
+/// lift.
 ///
 /// - The bank error is the roll, taken relative to the body, that points the body's lift
 ///   axis (−z) along f⊥; the load-factor command is the part of f⊥ along that axis now, so

@@ -1,4 +1,4 @@
-//! The desired flight path, known beforehand (CONTROL.md): a start point, direction and speed,
+//! The desired flight path, known beforehand (docs/control.md): a start point, direction and speed,
 //! then straight lines and circular arcs. An arc turns the direction of flight in the plane
 //! that its start and end directions span, so one segment type covers turns, pull-ups and the
 //! paper's quarter upward circle.
@@ -14,7 +14,7 @@
 
 use nalgebra::Vector3;
 
-/// The paper's F-16 path (Yoshitani et al., Figs. 3-4; CONTROL.md): 400 ft level, a quarter
+/// The paper's F-16 path (Yoshitani et al., Figs. 3-4; docs/control.md): 400 ft level, a quarter
 /// upward circle of 1700 ft, 800 ft vertical, a quarter circle ending level heading east.
 pub const PAPER_PATH: &str = "\
 # The paper's F-16 path: sea level, north, 156 m/s (512 ft/s)
