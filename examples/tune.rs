@@ -213,8 +213,8 @@ fn vtol(closed: &mut VtolLoop, seconds: f64, every: usize, from: f64) {
         if s.t >= from && (k + 1) % every.max(1) == 0 {
             let (p, g, a) = (&closed.plant, &closed.guidance, &closed.attitude);
             println!(
-                "t {:6.2} ph {:2.0} l {:1.0} n {:6.2} e {:6.2} h {:6.2} dist {:5.2} vn {:5.2}/{:5.2} ve {:5.2}/{:5.2} th {:6.2}/{:6.2} phi {:6.2}/{:6.2} psi {:6.2} de {:6.2} da {:6.2} dr {:6.2} w {:6.1} gf {:5.1}",
-                s.t, s.phase, s.landed, s.pos_n, s.pos_e, s.h, s.distance,
+                "t {:6.2} ph {:2} l {:1} n {:6.2} e {:6.2} h {:6.2} dist {:5.2} vn {:5.2}/{:5.2} ve {:5.2}/{:5.2} th {:6.2}/{:6.2} phi {:6.2}/{:6.2} psi {:6.2} de {:6.2} da {:6.2} dr {:6.2} w {:6.1} gf {:5.1}",
+                s.t, s.phase, s.landed as u8, s.pos_n, s.pos_e, s.h, s.distance,
                 p.get("vel_n"), g.get("vel_n_cmd"), p.get("vel_e"), g.get("vel_e_cmd"),
                 s.theta.to_degrees(), g.get("theta_cmd").to_degrees(), s.phi.to_degrees(), g.get("phi_cmd").to_degrees(),
                 s.psi.to_degrees(), a.get("elevator_cmd").to_degrees(), a.get("aileron_cmd").to_degrees(), a.get("rudder_cmd").to_degrees(),

@@ -88,7 +88,7 @@ fn the_square_mission_in_a_wind_hovers_on_its_waypoints_and_lands_softly() {
     let f = flight.fly(100.0);
     // the hover items are the 3rd, 5th, ... (speed is no item): phases 3, 5, 7, 9 and 11
     let mut worst_hover: f64 = 0.0;
-    for (corner, phase) in [3.0, 5.0, 7.0, 9.0, 11.0].iter().enumerate() {
+    for (corner, phase) in [3, 5, 7, 9, 11].iter().enumerate() {
         let hover: Vec<&Sample> = f.iter().filter(|s| s.phase == *phase).collect();
         assert!(
             !hover.is_empty(),
@@ -113,10 +113,7 @@ fn the_square_mission_in_a_wind_hovers_on_its_waypoints_and_lands_softly() {
         .find(|w| w[0].ground_force == 0.0 && w[1].ground_force > 0.0 && w[1].t > 5.0)
         .map(|w| w[1])
         .expect("never touched down");
-    let landed = f
-        .iter()
-        .find(|s| s.landed == 1.0)
-        .expect("no touchdown detected");
+    let landed = f.iter().find(|s| s.landed).expect("no touchdown detected");
     let end = f.last().unwrap();
     let bounced = f
         .iter()

@@ -16,7 +16,7 @@ MISSION_SSP = "DuctedFanMission.ssp"
 DEG = 180.0 / math.pi
 # The mission's hover items (VtolGuidance's phase numbers: takeoff 1, goto 2, hover 3, ...):
 # the four waypoints, then home.
-HOVER_PHASES = [3.0, 5.0, 7.0, 9.0, 11.0]
+HOVER_PHASES = [3, 5, 7, 9, 11]
 
 
 def fly(ssp: str, dist: str = "dist", algorithm: str = "gauss-seidel", overrides: dict | None = None,
@@ -75,7 +75,7 @@ def mission_figures(rows: np.ndarray) -> dict:
             k = airborne[0] + after[0]
             touchdown = {"time": float(rows["time"][k]), "speed": float(rows["DuctedFan.vel_d"][k - 1]),
                          "position": [float(rows["DuctedFan.pos_n"][k]), float(rows["DuctedFan.pos_e"][k])]}
-    return {"hovers": hovers, "touchdown": touchdown, "landed": bool(rows["Guidance.landed"][-1] > 0.5)}
+    return {"hovers": hovers, "touchdown": touchdown, "landed": bool(rows["Guidance.landed"][-1])}
 
 
 def mission_report(f: dict) -> str:

@@ -41,7 +41,13 @@ impl<M: Model> Block<M> {
             other => panic!("{name}: {other:?}"),
         }
     }
-    /// Sets every input of this block that `from` has an output of the same name.
+    pub fn integer(&self, name: &str) -> i32 {
+        self.values.integer(Self::vr(name) as u32)
+    }
+    pub fn boolean(&self, name: &str) -> bool {
+        self.values.boolean(Self::vr(name) as u32)
+    }
+    /// Sets every input of this block that `from` has an output of the same name and type.
     pub fn take_from<N: Model>(&mut self, from: &Block<N>) {
         for v in M::info()
             .variables
@@ -50,8 +56,15 @@ impl<M: Model> Block<M> {
         {
             if let Some((i, source)) = N::info().variable(v.name) {
                 if source.causality == Causality::Output {
-                    if let Some(Value::Real(r)) = from.values.get(i) {
-                        self.values.set_real(Self::vr(v.name) as u32, *r);
+                    match from.values.get(i) {
+                        Some(Value::Real(r)) => self.values.set_real(Self::vr(v.name) as u32, *r),
+                        Some(Value::Integer(n)) => {
+                            self.values.set_integer(Self::vr(v.name) as u32, *n)
+                        }
+                        Some(Value::Boolean(b)) => {
+                            self.values.set_boolean(Self::vr(v.name) as u32, *b)
+                        }
+                        _ => {}
                     }
                 }
             }
@@ -166,8 +179,8 @@ pub struct Sample {
     pub climb: f64,
     pub ground_force: f64,
     pub rotor_speed: f64,
-    pub phase: f64,
-    pub landed: f64,
+    pub phase: i32,
+    pub landed: bool,
     pub distance: f64,
     pub target_h: f64,
     pub vanes_max: f64,
@@ -227,8 +240,8 @@ impl VtolLoop {
             climb: -p.get("vel_d"),
             ground_force: p.get("ground_force"),
             rotor_speed: p.get("rotor_speed"),
-            phase: g.get("phase"),
-            landed: g.get("landed"),
+            phase: g.integer("phase"),
+            landed: g.boolean("landed"),
             distance: g.get("distance_to_target"),
             target_h: g.get("target_h"),
             vanes_max: ["vane1", "vane2", "vane3", "vane4"]

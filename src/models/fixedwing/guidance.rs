@@ -7,24 +7,8 @@ use nalgebra::{UnitQuaternion, Vector3};
 
 use super::path::{Path, Projection};
 
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Gains {
-    /// Look-ahead distance L = V · lookahead_time, at least `lookahead_min`.
-    pub lookahead_time: f64,
-    pub lookahead_min: f64,
-    /// K of a_req = K (V²/L) l̂⊥ (2 is L1 guidance).
-    pub l1_gain: f64,
-    /// Along-path acceleration per m/s of airspeed error, 1/s.
-    pub speed_gain: f64,
-    /// Load-factor command limits.
-    pub nz_max: f64,
-    pub nz_min: f64,
-    /// Lift demands below this (in g) are met by pushing rather than by rolling over.
-    pub push_limit: f64,
-    /// Below this lift (in g) the bank error fades out: with no lift to point, no roll.
-    pub bank_fade: f64,
-    pub g: f64,
-}
+// The gains are declared with the FMU's variables (names, units, defaults).
+pub use super::guidance_fmu::Gains;
 
 /// What the aircraft is doing, from its sensors.
 #[derive(Clone, Copy, Debug)]
@@ -95,7 +79,7 @@ pub fn lift_command(
     let w = aircraft.air_velocity;
     let w_hat = w / w.norm().max(1.0);
     let v_hat = aircraft.ground_velocity / aircraft.ground_velocity.norm().max(1.0);
-    let f = acceleration + v_hat * along - Vector3::new(0.0, 0.0, gains.g);
+    let f = acceleration + v_hat * along - Vector3::new(0.0, 0.0, gains.gravity);
     let lift = f - w_hat * f.dot(&w_hat);
     let turn = next_turn - w_hat * next_turn.dot(&w_hat);
     let turn = if turn.norm() > 1e-9 {
@@ -103,16 +87,16 @@ pub fn lift_command(
     } else {
         Vector3::zeros()
     };
-    let reference = lift + turn * (gains.bank_fade * gains.g);
+    let reference = lift + turn * (gains.bank_fade * gains.gravity);
     let body = aircraft.attitude.inverse_transform_vector(&reference);
     let mut bank_error = body.y.atan2(-body.z);
-    if reference.norm() < gains.push_limit * gains.g
+    if reference.norm() < gains.push_limit * gains.gravity
         && bank_error.abs() > std::f64::consts::FRAC_PI_2
     {
         bank_error -= std::f64::consts::PI.copysign(bank_error);
     }
-    let fade = (reference.norm() / (gains.bank_fade * gains.g)).min(1.0);
-    let nz = -aircraft.attitude.inverse_transform_vector(&lift).z / gains.g;
+    let fade = (reference.norm() / (gains.bank_fade * gains.gravity)).min(1.0);
+    let nz = -aircraft.attitude.inverse_transform_vector(&lift).z / gains.gravity;
     (nz.clamp(gains.nz_min, gains.nz_max), bank_error * fade)
 }
 
@@ -153,7 +137,7 @@ mod tests {
         nz_min: -3.0,
         push_limit: 0.5,
         bank_fade: 0.2,
-        g: 9.80665,
+        gravity: 9.80665,
     };
 
     fn level(position: Vector3<f64>, heading: f64, speed: f64) -> Aircraft {

@@ -5,59 +5,123 @@
 
 use nalgebra::Vector3;
 
-use super::guidance::{guide, Aircraft, Gains};
+use super::guidance::{guide, Aircraft};
 use super::path::{Path, PAPER_PATH};
 use crate::fmi::blob::{Reader, Writer};
-use crate::fmi::{Log, Model, ModelInfo, Values, Variable};
+use crate::fmi::{Log, Model, ModelInfo, Values};
 use crate::math::attitude::Euler;
-use crate::model_variables;
+use crate::{model_variables, variables};
+
+variables! {
+    /// Where the path comes from.
+    #[derive(Clone, Debug, PartialEq)]
+    pub struct PathSource {
+        /// The desired path as text (start, line and arc items; see the documentation); the paper's path by default. Ignored when path_file is set
+        path: String = string_parameter(PAPER_PATH),
+        /// A file holding the path as text (absolute, or relative to the importer's working directory); empty: use path
+        path_file: String = string_parameter(""),
+    }
+
+    /// The guidance law's gains and limits (fixed parameters).
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Gains {
+        /// Look-ahead distance along the path, as time at the ground speed
+        lookahead_time: f64 = parameter("s", 2.0).range(0.05, 60.0),
+        /// Shortest look-ahead distance
+        lookahead_min: f64 = parameter("m", 50.0).range(1.0, f64::INFINITY),
+        /// K of the required acceleration K V^2/L (2: L1 guidance)
+        l1_gain: f64 = parameter("1", 2.0).range(0.0, 20.0),
+        /// Along-path acceleration per m/s of airspeed error
+        speed_gain: f64 = parameter("1/s", 0.5).range(0.0, 20.0),
+        /// Largest load-factor command
+        nz_max: f64 = parameter("1", 9.0).range(0.0, 50.0),
+        /// Smallest (most negative) load-factor command
+        nz_min: f64 = parameter("1", -2.0).range(-50.0, 0.0),
+        /// Lift demands below this (in g) are met by pushing (negative g) rather than by rolling over
+        push_limit: f64 = parameter("1", 0.5).range(0.0, 50.0),
+        /// Lift (in g) below which the bank error fades out to zero
+        bank_fade: f64 = parameter("1", 0.5).range(1e-3, 10.0),
+        /// Gravity used for the specific force
+        gravity: f64 = parameter("m/s2", 9.80665).range(0.0, 100.0),
+    }
+
+    /// The aircraft's sensed state.
+    #[derive(Clone, Copy, Debug, Default, PartialEq)]
+    pub struct Inputs {
+        /// Position north
+        pos_n: f64 = input("m", 0.0),
+        /// Position east
+        pos_e: f64 = input("m", 0.0),
+        /// Altitude (positive up)
+        h: f64 = input("m", 0.0),
+        /// Ground velocity north
+        vel_n: f64 = input("m/s", 0.0),
+        /// Ground velocity east
+        vel_e: f64 = input("m/s", 0.0),
+        /// Ground velocity down
+        vel_d: f64 = input("m/s", 0.0),
+        /// True airspeed
+        vt: f64 = input("m/s", 0.0),
+        /// Angle of attack
+        alpha: f64 = input("rad", 0.0),
+        /// Sideslip angle
+        beta: f64 = input("rad", 0.0),
+        /// Roll angle
+        phi: f64 = input("rad", 0.0),
+        /// Pitch angle
+        theta: f64 = input("rad", 0.0),
+        /// Heading
+        psi: f64 = input("rad", 0.0),
+    }
+
+    /// The commands for the autopilot and where on the path the guidance is.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Outputs {
+        /// Load factor the wings must make
+        nz_cmd: f64 = output("1"),
+        /// Roll from the present attitude that points the lift where the required specific force is (+ right wing down)
+        bank_error: f64 = output("rad"),
+        /// Airspeed command: the path's speed
+        vt_cmd: f64 = output("m/s"),
+        /// Distance from the aircraft to the nearest point of the path
+        path_error: f64 = output("m"),
+        /// Distance along the path of the nearest point
+        path_s: f64 = output("m"),
+        /// Nearest point of the path, north
+        path_n: f64 = output("m"),
+        /// Nearest point of the path, east
+        path_e: f64 = output("m"),
+        /// Nearest point of the path, altitude
+        path_h: f64 = output("m"),
+        /// Look-ahead point, north
+        lookahead_n: f64 = output("m"),
+        /// Look-ahead point, east
+        lookahead_e: f64 = output("m"),
+        /// Look-ahead point, altitude
+        lookahead_h: f64 = output("m"),
+        /// Required acceleration, north
+        accel_n: f64 = output("m/s2"),
+        /// Required acceleration, east
+        accel_e: f64 = output("m/s2"),
+        /// Required acceleration, down
+        accel_d: f64 = output("m/s2"),
+    }
+}
 
 model_variables! {
-    pub enum V {
-        Path = Variable::string_parameter("path", PAPER_PATH, "The desired path as text (start, line and arc items; see the documentation); the paper's path by default. Ignored when path_file is set"),
-        PathFile = Variable::string_parameter("path_file", "", "A file holding the path as text (absolute, or relative to the importer's working directory); empty: use path"),
-        LookaheadTime = Variable::parameter("lookahead_time", "s", 2.0, "Look-ahead distance along the path, as time at the ground speed").range(0.05, 60.0),
-        LookaheadMin = Variable::parameter("lookahead_min", "m", 50.0, "Shortest look-ahead distance").range(1.0, f64::INFINITY),
-        L1Gain = Variable::parameter("l1_gain", "1", 2.0, "K of the required acceleration K V^2/L (2: L1 guidance)").range(0.0, 20.0),
-        SpeedGain = Variable::parameter("speed_gain", "1/s", 0.5, "Along-path acceleration per m/s of airspeed error").range(0.0, 20.0),
-        NzMax = Variable::parameter("nz_max", "1", 9.0, "Largest load-factor command").range(0.0, 50.0),
-        NzMin = Variable::parameter("nz_min", "1", -2.0, "Smallest (most negative) load-factor command").range(-50.0, 0.0),
-        PushLimit = Variable::parameter("push_limit", "1", 0.5, "Lift demands below this (in g) are met by pushing (negative g) rather than by rolling over").range(0.0, 50.0),
-        BankFade = Variable::parameter("bank_fade", "1", 0.5, "Lift (in g) below which the bank error fades out to zero").range(1e-3, 10.0),
-        Gravity = Variable::parameter("gravity", "m/s2", 9.80665, "Gravity used for the specific force").range(0.0, 100.0),
-        PosN = Variable::input("pos_n", "m", 0.0, "Position north"),
-        PosE = Variable::input("pos_e", "m", 0.0, "Position east"),
-        H = Variable::input("h", "m", 0.0, "Altitude (positive up)"),
-        VelN = Variable::input("vel_n", "m/s", 0.0, "Ground velocity north"),
-        VelE = Variable::input("vel_e", "m/s", 0.0, "Ground velocity east"),
-        VelD = Variable::input("vel_d", "m/s", 0.0, "Ground velocity down"),
-        Vt = Variable::input("vt", "m/s", 0.0, "True airspeed"),
-        Alpha = Variable::input("alpha", "rad", 0.0, "Angle of attack"),
-        Beta = Variable::input("beta", "rad", 0.0, "Sideslip angle"),
-        Phi = Variable::input("phi", "rad", 0.0, "Roll angle"),
-        Theta = Variable::input("theta", "rad", 0.0, "Pitch angle"),
-        Psi = Variable::input("psi", "rad", 0.0, "Heading"),
-        NzCmd = Variable::output("nz_cmd", "1", "Load factor the wings must make"),
-        BankError = Variable::output("bank_error", "rad", "Roll from the present attitude that points the lift where the required specific force is (+ right wing down)"),
-        VtCmd = Variable::output("vt_cmd", "m/s", "Airspeed command: the path's speed"),
-        PathError = Variable::output("path_error", "m", "Distance from the aircraft to the nearest point of the path"),
-        PathS = Variable::output("path_s", "m", "Distance along the path of the nearest point"),
-        PathN = Variable::output("path_n", "m", "Nearest point of the path, north"),
-        PathE = Variable::output("path_e", "m", "Nearest point of the path, east"),
-        PathH = Variable::output("path_h", "m", "Nearest point of the path, altitude"),
-        LookaheadN = Variable::output("lookahead_n", "m", "Look-ahead point, north"),
-        LookaheadE = Variable::output("lookahead_e", "m", "Look-ahead point, east"),
-        LookaheadH = Variable::output("lookahead_h", "m", "Look-ahead point, altitude"),
-        AccelN = Variable::output("accel_n", "m/s2", "Required acceleration, north"),
-        AccelE = Variable::output("accel_e", "m/s2", "Required acceleration, east"),
-        AccelD = Variable::output("accel_d", "m/s2", "Required acceleration, down"),
+    /// FixedWingGuidance's variables, in value-reference order.
+    pub const VARIABLES: Variables {
+        path: PathSource,
+        gains: Gains,
+        inputs: Inputs,
+        outputs: Outputs,
     }
 }
 
 pub static INFO: ModelInfo = ModelInfo::new(
     "FixedWingGuidance",
     "Fixed-wing flight-path guidance by required acceleration (L1 look-ahead plus path curvature): load factor, bank error and airspeed commands",
-    V::VARIABLES,
+    Variables::ALL,
     (0.0, 60.0, 0.01),
 );
 
@@ -69,68 +133,58 @@ pub struct FixedWingGuidance {
     progress: f64,
 }
 
-fn gains(values: &Values) -> Gains {
-    Gains {
-        lookahead_time: values.real(V::LookaheadTime),
-        lookahead_min: values.real(V::LookaheadMin),
-        l1_gain: values.real(V::L1Gain),
-        speed_gain: values.real(V::SpeedGain),
-        nz_max: values.real(V::NzMax),
-        nz_min: values.real(V::NzMin),
-        push_limit: values.real(V::PushLimit),
-        bank_fade: values.real(V::BankFade),
-        g: values.real(V::Gravity),
-    }
-}
-
 fn load_path(values: &Values) -> Result<Path, String> {
-    let file = values.string(V::PathFile);
+    let source = VARIABLES.path.read(values);
+    let file = source.path_file.as_str();
     if file.is_empty() {
-        Path::parse(values.string(V::Path)).map_err(|e| format!("parameter path: {e}"))
+        Path::parse(&source.path).map_err(|e| format!("parameter path: {e}"))
     } else {
-        let text = std::fs::read_to_string(file).map_err(|e| format!("path_file \"{file}\": {e}"))?;
+        let text =
+            std::fs::read_to_string(file).map_err(|e| format!("path_file \"{file}\": {e}"))?;
         Path::parse(&text).map_err(|e| format!("path_file \"{file}\": {e}"))
     }
 }
 
-fn aircraft(values: &Values) -> (Aircraft, f64) {
-    let attitude = Euler::new(values.real(V::Phi), values.real(V::Theta), values.real(V::Psi)).to_quaternion();
-    let (vt, alpha, beta) = (values.real(V::Vt), values.real(V::Alpha), values.real(V::Beta));
-    let body = Vector3::new(alpha.cos() * beta.cos(), beta.sin(), alpha.sin() * beta.cos()) * vt;
+/// The aircraft as the law sees it, from the sensed state; and its airspeed.
+fn aircraft(u: &Inputs) -> (Aircraft, f64) {
+    let attitude = Euler::new(u.phi, u.theta, u.psi).to_quaternion();
+    let body = Vector3::new(
+        u.alpha.cos() * u.beta.cos(),
+        u.beta.sin(),
+        u.alpha.sin() * u.beta.cos(),
+    ) * u.vt;
     let aircraft = Aircraft {
-        position: Vector3::new(values.real(V::PosN), values.real(V::PosE), -values.real(V::H)),
-        ground_velocity: Vector3::new(values.real(V::VelN), values.real(V::VelE), values.real(V::VelD)),
+        position: Vector3::new(u.pos_n, u.pos_e, -u.h),
+        ground_velocity: Vector3::new(u.vel_n, u.vel_e, u.vel_d),
         air_velocity: attitude * body,
         attitude,
     };
-    (aircraft, vt)
+    (aircraft, u.vt)
 }
 
 impl FixedWingGuidance {
     fn update(&mut self, values: &mut Values) {
-        let (aircraft, vt) = aircraft(values);
+        let (aircraft, vt) = aircraft(&VARIABLES.inputs.read(values));
         let c = guide(&self.path, self.progress, &aircraft, vt, &self.gains);
         self.progress = self.progress.max(c.projection.s);
         let p = c.projection.point;
-        let outputs = [
-            (V::NzCmd, c.nz),
-            (V::BankError, c.bank_error),
-            (V::VtCmd, self.path.speed),
-            (V::PathError, (p - aircraft.position).norm()),
-            (V::PathS, c.projection.s),
-            (V::PathN, p.x),
-            (V::PathE, p.y),
-            (V::PathH, -p.z),
-            (V::LookaheadN, c.lookahead.x),
-            (V::LookaheadE, c.lookahead.y),
-            (V::LookaheadH, -c.lookahead.z),
-            (V::AccelN, c.acceleration.x),
-            (V::AccelE, c.acceleration.y),
-            (V::AccelD, c.acceleration.z),
-        ];
-        for (vr, value) in outputs {
-            values.set_real(vr, value);
-        }
+        let outputs = Outputs {
+            nz_cmd: c.nz,
+            bank_error: c.bank_error,
+            vt_cmd: self.path.speed,
+            path_error: (p - aircraft.position).norm(),
+            path_s: c.projection.s,
+            path_n: p.x,
+            path_e: p.y,
+            path_h: -p.z,
+            lookahead_n: c.lookahead.x,
+            lookahead_e: c.lookahead.y,
+            lookahead_h: -c.lookahead.z,
+            accel_n: c.acceleration.x,
+            accel_e: c.acceleration.y,
+            accel_d: c.acceleration.z,
+        };
+        VARIABLES.outputs.write(values, &outputs);
     }
 }
 
@@ -140,16 +194,28 @@ impl Model for FixedWingGuidance {
     }
 
     fn new() -> Self {
-        let values = Values::start(V::VARIABLES);
-        FixedWingGuidance { path: load_path(&values).expect("the paper's path parses"), gains: gains(&values), progress: 0.0 }
+        let values = Values::start(Variables::ALL);
+        FixedWingGuidance {
+            path: load_path(&values).expect("the paper's path parses"),
+            gains: VARIABLES.gains.read(&values),
+            progress: 0.0,
+        }
     }
 
     fn initialize(&mut self, _time: f64, values: &mut Values, log: &Log) -> Result<(), String> {
         let path = load_path(values)?;
-        log.event(&format!("path of {:.1} m at {} m/s", path.length(), path.speed));
-        let (aircraft, _) = aircraft(values);
+        log.event(&format!(
+            "path of {:.1} m at {} m/s",
+            path.length(),
+            path.speed
+        ));
+        let (aircraft, _) = aircraft(&VARIABLES.inputs.read(values));
         let progress = path.project(&aircraft.position, 0.0, f64::INFINITY).s;
-        *self = FixedWingGuidance { path, gains: gains(values), progress };
+        *self = FixedWingGuidance {
+            path,
+            gains: VARIABLES.gains.read(values),
+            progress,
+        };
         self.update(values);
         Ok(())
     }
@@ -165,7 +231,7 @@ impl Model for FixedWingGuidance {
 
     fn load(&mut self, input: &mut Reader, values: &Values) -> Result<(), String> {
         self.path = load_path(values)?;
-        self.gains = gains(values);
+        self.gains = VARIABLES.gains.read(values);
         self.progress = input.f64()?;
         if !self.progress.is_finite() {
             return Err("the saved path progress is not finite".into());

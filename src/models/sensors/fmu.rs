@@ -2,13 +2,51 @@
 //!
 //! The channel list below is the single source of truth: `sensor_channels!` expands it into
 //! the [`Channel`] enum and, for each channel `x`, the input `x_true`, the output `x` and the
-//! parameters `x_lag`, `x_bias`, `x_noise`, all in one variable table (grouped by kind, so the
-//! value reference of kind k of channel c is `GLOBALS + k·CHANNELS + c`).
+//! parameters `x_lag`, `x_bias`, `x_noise`. Each kind of variable is a group of one value per
+//! channel ([`TrueValues`], [`Measured`], [`Lags`], [`Biases`], [`Noises`]), after the
+//! [`Settings`]; so the value reference of kind k of channel c is `2 + k·CHANNELS + c`.
 
 use super::{lag, NormalStream};
 use crate::fmi::blob::{Reader, Writer};
+use crate::fmi::declare::{self, Group};
 use crate::fmi::{Log, Model, ModelInfo, Values, Variable};
 use crate::math::attitude::wrap_pi;
+use crate::{model_variables, variables};
+
+variables! {
+    /// What every channel shares.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Settings {
+        /// Seed of the noise: the same seed gives the same noise; give each Sensors instance its own seed for independent noise
+        seed: i32 = integer_parameter(1),
+        /// Sample-and-hold period, measured from the start time (0: a sample at every communication point)
+        sample_period: f64 = parameter("s", 0.0).range(0.0, f64::INFINITY),
+    }
+}
+
+/// A group of one Real per channel, in the order of [`Channel::ALL`].
+macro_rules! per_channel {
+    ($(#[$meta:meta])* $group:ident = $variables:expr) => {
+        $(#[$meta])*
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct $group(pub [f64; CHANNELS]);
+
+        impl Group for $group {
+            const VARIABLES: &'static [Variable] = $variables;
+            fn read(values: &Values, first: u32) -> Self {
+                $group(std::array::from_fn(|i| values.real(first + i as u32)))
+            }
+            fn write(&self, values: &mut Values, first: u32) {
+                for (i, x) in self.0.iter().enumerate() {
+                    values.set_real(first + i as u32, *x);
+                }
+            }
+            fn non_finite(&self) -> Option<(usize, f64)> {
+                self.0.iter().copied().enumerate().find(|(_, x)| !x.is_finite())
+            }
+        }
+    };
+}
 
 macro_rules! sensor_channels {
     ($($channel:ident: $name:literal, $unit:literal, $what:literal, $wraps:literal;)*) => {
@@ -30,17 +68,26 @@ macro_rules! sensor_channels {
             }
         }
 
-        /// Every variable: the global parameters, then per kind (true input, measured output,
-        /// lag, bias, noise) one variable per channel in the order of [`Channel::ALL`].
-        pub const VARIABLES: &[Variable] = &[
-            Variable::integer_parameter("seed", 1, "Seed of the noise: the same seed gives the same noise; give each Sensors instance its own seed for independent noise"),
-            Variable::parameter("sample_period", "s", 0.0, "Sample-and-hold period, measured from the start time (0: a sample at every communication point)").range(0.0, f64::INFINITY),
-            $(Variable::input(concat!($name, "_true"), $unit, 0.0, concat!($what, ", true value (connect from the plant's ", $name, ")")),)*
-            $(Variable::output($name, $unit, concat!($what, ", measured (lagged, sampled, biased, noisy)")),)*
-            $(Variable::parameter(concat!($name, "_lag"), "s", 0.0, concat!("Time constant of the first-order lag of ", $name, " (0: none)")).range(0.0, f64::INFINITY),)*
-            $(Variable::parameter(concat!($name, "_bias"), $unit, 0.0, concat!("Constant bias added to ", $name)),)*
-            $(Variable::parameter(concat!($name, "_noise"), $unit, 0.0, concat!("Standard deviation of the white noise added to each sample of ", $name, " (0: none)")).range(0.0, f64::INFINITY),)*
-        ];
+        per_channel!(
+            /// The true values (inputs `x_true`).
+            TrueValues = &[$(declare::input($unit, 0.0).named(concat!($name, "_true"), concat!($what, ", true value (connect from the plant's ", $name, ")")),)*]
+        );
+        per_channel!(
+            /// The measured values (outputs `x`).
+            Measured = &[$(declare::output($unit).named($name, concat!($what, ", measured (lagged, sampled, biased, noisy)")),)*]
+        );
+        per_channel!(
+            /// The time constants of the lags (parameters `x_lag`).
+            Lags = &[$(declare::parameter("s", 0.0).named(concat!($name, "_lag"), concat!("Time constant of the first-order lag of ", $name, " (0: none)")).range(0.0, f64::INFINITY),)*]
+        );
+        per_channel!(
+            /// The biases (parameters `x_bias`).
+            Biases = &[$(declare::parameter($unit, 0.0).named(concat!($name, "_bias"), concat!("Constant bias added to ", $name)),)*]
+        );
+        per_channel!(
+            /// The standard deviations of the noise (parameters `x_noise`).
+            Noises = &[$(declare::parameter($unit, 0.0).named(concat!($name, "_noise"), concat!("Standard deviation of the white noise added to each sample of ", $name, " (0: none)")).range(0.0, f64::INFINITY),)*]
+        );
     };
 }
 
@@ -68,30 +115,23 @@ sensor_channels! {
 
 /// The number of channels.
 pub const CHANNELS: usize = Channel::ALL.len();
-/// The global parameters before the per-channel variables: `seed`, `sample_period`.
-pub const GLOBALS: u32 = 2;
-const SEED: u32 = 0;
-const SAMPLE_PERIOD: u32 = 1;
 
-/// The per-channel kinds of variable, in the order of the table.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Kind {
-    True,
-    Measured,
-    Lag,
-    Bias,
-    Noise,
-}
-
-/// The value reference of `kind` of `channel`.
-pub const fn vr(kind: Kind, channel: Channel) -> u32 {
-    GLOBALS + kind as u32 * CHANNELS as u32 + channel as u32
+model_variables! {
+    /// Sensors' variables, in value-reference order.
+    pub const VARIABLES: Variables {
+        settings: Settings,
+        true_values: TrueValues,
+        measured: Measured,
+        lags: Lags,
+        biases: Biases,
+        noises: Noises,
+    }
 }
 
 pub static INFO: ModelInfo = ModelInfo::new(
     "Sensors",
     "Sensor dynamics for the signals flight controllers use: first-order lag, sample-and-hold, bias and seeded white noise per channel",
-    VARIABLES,
+    Variables::ALL,
     (0.0, 60.0, 0.01),
 );
 
@@ -118,20 +158,22 @@ struct Config {
 
 impl Config {
     fn from(values: &Values) -> Self {
-        let seed = values.integer(SEED) as i64;
-        let channels = std::array::from_fn(|i| {
-            let c = Channel::ALL[i];
-            ChannelConfig {
-                lag: values.real(vr(Kind::Lag, c)),
-                bias: values.real(vr(Kind::Bias, c)),
-                noise: values.real(vr(Kind::Noise, c)),
-                wraps: c.wraps(),
-                stream: NormalStream::new(seed, i as u64),
-            }
+        let settings = VARIABLES.settings.read(values);
+        let (lags, biases, noises) = (
+            VARIABLES.lags.read(values).0,
+            VARIABLES.biases.read(values).0,
+            VARIABLES.noises.read(values).0,
+        );
+        let channels = std::array::from_fn(|i| ChannelConfig {
+            lag: lags[i],
+            bias: biases[i],
+            noise: noises[i],
+            wraps: Channel::ALL[i].wraps(),
+            stream: NormalStream::new(settings.seed as i64, i as u64),
         });
         Config {
             channels,
-            sample_period: values.real(SAMPLE_PERIOD),
+            sample_period: settings.sample_period,
         }
     }
 }
@@ -150,7 +192,7 @@ pub struct Sensors {
 }
 
 fn true_values(values: &Values) -> [f64; CHANNELS] {
-    std::array::from_fn(|i| values.real(vr(Kind::True, Channel::ALL[i])))
+    VARIABLES.true_values.read(values).0
 }
 
 impl Sensors {
@@ -185,9 +227,7 @@ impl Sensors {
     }
 
     fn write_outputs(&self, values: &mut Values) {
-        for (c, held) in Channel::ALL.iter().zip(&self.held) {
-            values.set_real(vr(Kind::Measured, *c), *held);
-        }
+        VARIABLES.measured.write(values, &Measured(self.held));
     }
 }
 
@@ -198,7 +238,7 @@ impl Model for Sensors {
 
     fn new() -> Self {
         Sensors {
-            config: Config::from(&Values::start(VARIABLES)),
+            config: Config::from(&Values::start(Variables::ALL)),
             filtered: [0.0; CHANNELS],
             held: [0.0; CHANNELS],
             next_sample: 0,
@@ -273,18 +313,23 @@ mod tests {
 
     const H: f64 = 0.01;
 
+    /// The value reference of the true value of `c`.
+    fn true_vr(c: Channel) -> u32 {
+        VARIABLES.true_values.vr(c as u32)
+    }
+
     /// A Sensors model with `parameters` set (by name, checked as an importer's set is).
     fn sensors(parameters: &[(&str, Value)], inputs: &[(Channel, f64)]) -> (Sensors, Values) {
-        let mut values = Values::start(VARIABLES);
+        let mut values = Values::start(Variables::ALL);
         for (name, value) in parameters {
             let (vr, _) = INFO
                 .variable(name)
                 .unwrap_or_else(|| panic!("no variable {name}"));
-            check_set(VARIABLES, vr as u32, value, SetPhase::BeforeStart).unwrap();
+            check_set(Variables::ALL, vr as u32, value, SetPhase::BeforeStart).unwrap();
             values.store(vr, value.clone());
         }
         for (c, u) in inputs {
-            values.set_real(vr(Kind::True, *c), *u);
+            values.set_real(true_vr(*c), *u);
         }
         let mut model = Sensors::new();
         model.initialize(0.0, &mut values, &Log::silent()).unwrap();
@@ -293,12 +338,12 @@ mod tests {
 
     fn set_all(values: &mut Values, u: f64) {
         for c in Channel::ALL {
-            values.set_real(vr(Kind::True, *c), u);
+            values.set_real(true_vr(*c), u);
         }
     }
 
     fn measured(values: &Values, c: Channel) -> f64 {
-        values.real(vr(Kind::Measured, c))
+        values.real(VARIABLES.measured.vr(c as u32))
     }
 
     /// `steps` communication steps from `t0`; the measured `c` after each.
@@ -319,30 +364,26 @@ mod tests {
 
     #[test]
     fn every_channel_has_its_five_variables_at_the_documented_value_references() {
-        assert_eq!(VARIABLES.len(), GLOBALS as usize + 5 * CHANNELS);
+        assert_eq!(Variables::ALL.len(), 2 + 5 * CHANNELS);
         for c in Channel::ALL {
             let name = c.name();
-            for (kind, full) in [
-                (Kind::True, format!("{name}_true")),
-                (Kind::Measured, name.to_string()),
-                (Kind::Lag, format!("{name}_lag")),
-                (Kind::Bias, format!("{name}_bias")),
-                (Kind::Noise, format!("{name}_noise")),
-            ] {
-                assert_eq!(
-                    INFO.variable(&full).map(|(i, _)| i as u32),
-                    Some(vr(kind, *c)),
-                    "{full}"
-                );
+            for (kind, (first, full)) in [
+                (VARIABLES.true_values.first(), format!("{name}_true")),
+                (VARIABLES.measured.first(), name.to_string()),
+                (VARIABLES.lags.first(), format!("{name}_lag")),
+                (VARIABLES.biases.first(), format!("{name}_bias")),
+                (VARIABLES.noises.first(), format!("{name}_noise")),
+            ]
+            .into_iter()
+            .enumerate()
+            {
+                let vr = INFO.variable(&full).map(|(i, _)| i as u32);
+                assert_eq!(vr, Some(2 + (kind * CHANNELS) as u32 + *c as u32), "{full}");
+                assert_eq!(vr, Some(first + *c as u32), "{full}");
             }
         }
-        assert_eq!(INFO.variable("seed").unwrap().0 as u32, SEED);
-        assert_eq!(
-            INFO.variable("sample_period").unwrap().0 as u32,
-            SAMPLE_PERIOD
-        );
-        let names: std::collections::HashSet<_> = VARIABLES.iter().map(|v| v.name).collect();
-        assert_eq!(names.len(), VARIABLES.len(), "names are unique");
+        assert_eq!(INFO.variable("seed").unwrap().0, 0);
+        assert_eq!(INFO.variable("sample_period").unwrap().0, 1);
     }
 
     #[test]
@@ -364,7 +405,7 @@ mod tests {
     fn a_lag_answers_a_step_as_1_minus_exp_of_t_over_tau() {
         let tau = 0.5;
         let (mut model, mut values) = sensors(&[("q_lag", Value::Real(tau))], &[]);
-        values.set_real(vr(Kind::True, Channel::Q), 1.0);
+        values.set_real(true_vr(Channel::Q), 1.0);
         let response = run(&mut model, &mut values, 0.0, 200, Channel::Q);
         for (k, y) in response.iter().enumerate() {
             let t = (k + 1) as f64 * H;
@@ -378,7 +419,7 @@ mod tests {
     fn a_lagged_heading_crossing_pi_has_no_360_degree_transient() {
         let (mut model, mut values) =
             sensors(&[("psi_lag", Value::Real(0.2))], &[(Channel::Psi, 3.1)]);
-        values.set_real(vr(Kind::True, Channel::Psi), -3.1); // 0.083 rad further, across ±π
+        values.set_real(true_vr(Channel::Psi), -3.1); // 0.083 rad further, across ±π
         for y in run(&mut model, &mut values, 0.0, 300, Channel::Psi) {
             assert!(y.abs() > 3.09, "psi went the long way round: {y}");
         }
@@ -463,7 +504,7 @@ mod tests {
         let mut last = measured(&values, Channel::PosN);
         for k in 0..100 {
             let t = k as f64 * H;
-            values.set_real(vr(Kind::True, Channel::PosN), t + H); // a ramp, the value at the end
+            values.set_real(true_vr(Channel::PosN), t + H); // a ramp, the value at the end
             model.do_step(t, H, &mut values).unwrap();
             let y = measured(&values, Channel::PosN);
             if (k + 1) % 10 == 0 {
@@ -486,7 +527,7 @@ mod tests {
             ],
             &[],
         );
-        values.set_real(vr(Kind::True, Channel::Vt), 1.0);
+        values.set_real(true_vr(Channel::Vt), 1.0);
         model.do_step(0.0, 0.25, &mut values).unwrap();
         assert!((measured(&values, Channel::Vt) - (1.0 - (-0.2f64 / tau).exp())).abs() < 1e-12);
         model.do_step(0.25, 0.25, &mut values).unwrap();
@@ -522,7 +563,7 @@ mod tests {
             ("seed", Value::Integer(99)),
         ];
         let (mut model, mut values) = sensors(&parameters, &[(Channel::Vt, 150.0)]);
-        values.set_real(vr(Kind::True, Channel::Vt), 160.0);
+        values.set_real(true_vr(Channel::Vt), 160.0);
         run(&mut model, &mut values, 0.0, 37, Channel::Vt);
         let mut saved = Writer::default();
         model.save(&mut saved);

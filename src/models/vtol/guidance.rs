@@ -35,68 +35,8 @@ use nalgebra::Vector2;
 use crate::math::attitude::wrap_pi;
 use super::mission::{Item, Mission};
 
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Gains {
-    /// Default horizontal speed of a goto, m/s.
-    pub speed: f64,
-    /// Default vertical speed of takeoffs and altitude changes, m/s; the altitude profile's
-    /// largest rate of change of climb rate, m/s², and its climb rate per m still to go near
-    /// its end, 1/s.
-    pub climb_rate: f64,
-    pub vertical_accel: f64,
-    pub vertical_gain: f64,
-    /// Default touchdown descent rate of land, m/s.
-    pub land_rate: f64,
-    /// Height above the start altitude where the landing slows to the land rate, m.
-    pub flare_height: f64,
-    /// Heading command rate, rad/s.
-    pub yaw_rate: f64,
-    /// Velocity command per m of position error, 1/s.
-    pub position_gain: f64,
-    /// Largest rate of change of the velocity command and braking of the approach, m/s².
-    pub max_accel: f64,
-    /// Time constant with which the velocity command follows the position loop's wish, s
-    /// (0: at once). Without it the acceleration feed-forward, the command's rate, would be
-    /// the position noise differentiated.
-    pub velocity_smoothing: f64,
-    /// Acceleration command per m/s of velocity error, 1/s, and per m of its integral, 1/s².
-    pub velocity_gain: f64,
-    pub velocity_integral_gain: f64,
-    /// Bound of the velocity integrator, m/s².
-    pub velocity_integral_limit: f64,
-    /// Acceleration feed-forward per m/s of velocity command, 1/s.
-    pub drag_feedforward: f64,
-    /// Largest tilt command, rad.
-    pub max_tilt: f64,
-    /// A goto is reached within this horizontal distance (m), altitude error (m) and ground
-    /// speed (m/s); a yaw within this heading error (rad).
-    pub arrival_radius: f64,
-    pub arrival_height: f64,
-    pub arrival_speed: f64,
-    pub yaw_tolerance: f64,
-    /// Height above its start at which a takeoff begins to control its position, m.
-    pub liftoff_height: f64,
-    /// Touchdown detection (see the module doc), m, m/s, s; altitude command below the
-    /// vehicle once landed, m.
-    pub touchdown_margin: f64,
-    pub touchdown_speed: f64,
-    pub touchdown_time: f64,
-    pub landed_depth: f64,
-    pub gravity: f64,
-}
-
-/// What the guidance measures: position (north, east, altitude up), ground velocity (north,
-/// east, down) and heading.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Inputs {
-    pub pos_n: f64,
-    pub pos_e: f64,
-    pub h: f64,
-    pub vel_n: f64,
-    pub vel_e: f64,
-    pub vel_d: f64,
-    pub psi: f64,
-}
+// The gains and the inputs are declared with the FMU's variables (names, units, defaults).
+pub use super::guidance_fmu::{Gains, Inputs};
 
 /// The guidance's memory.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -609,13 +549,24 @@ mod tests {
         let tilts: Vec<f64> = (0..2000)
             .map(|k| {
                 let noise = if k % 2 == 0 { 0.02 } else { -0.02 };
-                let u = Inputs { pos_n: noise, pos_e: -noise, ..Inputs::default() };
+                let u = Inputs {
+                    pos_n: noise,
+                    pos_e: -noise,
+                    ..Inputs::default()
+                };
                 let c = step(&mut s, &mission, &u, &gains(), k as f64 * 0.01, 0.01);
                 c.theta.abs().max(c.phi.abs())
             })
             .collect();
-        let worst = tilts[1000..].iter().cloned().fold(0.0, f64::max).to_degrees();
-        assert!(worst < 0.5, "position noise of 2 cm tilts the command by {worst} deg");
+        let worst = tilts[1000..]
+            .iter()
+            .cloned()
+            .fold(0.0, f64::max)
+            .to_degrees();
+        assert!(
+            worst < 0.5,
+            "position noise of 2 cm tilts the command by {worst} deg"
+        );
     }
 
     #[test]
