@@ -1,10 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VtolAttitude" guid="{6471dc98-fc59-1300-43ad-f56bea459901}" description="Ducted-fan VTOL attitude and altitude controller (PID): angle errors through body-rate loops to elevator, aileron and rudder equivalents, mixed into four vane commands (eqs. 23-24, pitch and roll first); altitude through climb rate to the rotor speed around hover" version="0.1.0" generationTool="flightfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VtolAttitude" guid="{ccd63a11-41c3-0b8b-291e-34b9b3f40898}" description="Ducted-fan VTOL attitude and altitude controller (PID): angle errors through body-rate loops to elevator, aileron and rudder equivalents, mixed into four vane commands (eqs. 23-24, pitch and roll first); altitude through climb rate to the rotor speed around hover" version="0.1.0" generationTool="flightfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VtolAttitude" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
-    <Unit name="1">
-      <BaseUnit/>
-    </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
     </Unit>
@@ -177,8 +174,8 @@
     <ScalarVariable name="trim_rotor_speed" valueReference="45" description="Rotor speed that hovers (feed-forward; connect the plant's trim_rotor_speed); must be positive" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="1032"/>
     </ScalarVariable>
-    <ScalarVariable name="landed" valueReference="46" description="On the ground after a landing (connect the guidance's landed): at 0.5 or more the rotor command goes down to rotor_speed_min at the rate limit and the integrators are cleared" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+    <ScalarVariable name="landed" valueReference="46" description="On the ground after a landing (connect the guidance's landed): the rotor command goes down to rotor_speed_min at the rate limit and the integrators are cleared" causality="input" variability="discrete">
+      <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="rotor_speed" valueReference="47" description="Rotor speed at the start (connect the plant's rotor_speed): the rotor command's rate limit starts from it" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>

@@ -1,10 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VtolGuidance" guid="{0bfd739a-9572-98e0-686b-e6530f724f6d}" description="Ducted-fan VTOL flight-path and velocity controller: flies a mission (takeoff, waypoints at a speed, hover, yaw, land, open attitude schedules) known beforehand, commanding pitch, roll, yaw and altitude" version="0.1.0" generationTool="flightfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VtolGuidance" guid="{d7fbdb8c-c263-e818-e0ac-5b72a83131f3}" description="Ducted-fan VTOL flight-path and velocity controller: flies a mission (takeoff, waypoints at a speed, hover, yaw, land, open attitude schedules) known beforehand, commanding pitch, roll, yaw and altitude" version="0.1.0" generationTool="flightfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VtolGuidance" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
-    <Unit name="1">
-      <BaseUnit/>
-    </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
     </Unit>
@@ -156,11 +153,11 @@
     <ScalarVariable name="climb_rate_cmd" valueReference="38" description="Climb rate of the altitude command (feed-forward for the altitude controller)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="phase" valueReference="39" description="Mission item being flown: 1 for the first, ...; the number of items + 1 once the mission is complete (then the position is held)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="phase" valueReference="39" description="Mission item being flown: 1 for the first, ...; the number of items + 1 once the mission is complete (then the position is held)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="landed" valueReference="40" description="1 after a landing's touchdown, until the next item (connect to the attitude controller's landed: it takes the rotor down); 0 otherwise" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="landed" valueReference="40" description="true after a landing's touchdown, until the next item (connect to the attitude controller's landed: it takes the rotor down); false otherwise" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <ScalarVariable name="target_n" valueReference="41" description="Position being flown to or held, north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
