@@ -718,14 +718,15 @@ mod tests {
 /// and the feed-forward gains of its hover.
 #[cfg(test)]
 mod defaults_match_the_default_ducted_fan {
-    use super::super::attitude_fmu::V;
+    use super::super::attitude_fmu::{Inputs, Parameters, Variables, VARIABLES};
     use crate::fmi::Values;
     use crate::models::ductedfan::params::DuctedFanParams;
 
     const D: DuctedFanParams = DuctedFanParams::DEFAULT;
 
-    fn start(v: V) -> f64 {
-        Values::start(V::VARIABLES).real(v)
+    fn defaults() -> (Parameters, Inputs) {
+        let start = Values::start(Variables::ALL);
+        (VARIABLES.parameters.read(&start), VARIABLES.inputs.read(&start))
     }
 
     /// Whether `printed` is `exact` to its last printed digit (`half_unit`: half of it).
@@ -746,12 +747,13 @@ mod defaults_match_the_default_ducted_fan {
 
     #[test]
     fn the_plant_constants_are_the_plants() {
-        assert_eq!(start(V::MotorTimeConstant), D.motor_time_constant);
-        assert_eq!(start(V::RotorSpeedMax), D.rotor_speed_max);
-        assert_eq!(start(V::Gravity), D.gravity);
+        let (p, u) = defaults();
+        assert_eq!(p.motor_time_constant, D.motor_time_constant);
+        assert_eq!(p.rotor_speed_max, D.rotor_speed_max);
+        assert_eq!(p.gravity, D.gravity);
         // 25°, which the plant gives to four digits
-        assert!(rounds_to(start(V::VaneLimit), D.vane_limit, 0.5e-4));
-        assert!(rounds_to(hover_speed(), start(V::TrimRotorSpeed), 0.5));
+        assert!(rounds_to(p.vane_limit, D.vane_limit, 0.5e-4));
+        assert!(rounds_to(hover_speed(), u.trim_rotor_speed, 0.5));
     }
 
     /// The defaults give them to two digits: within 1 % of these hover values (0.0645,
@@ -760,28 +762,31 @@ mod defaults_match_the_default_ducted_fan {
     fn the_feed_forward_gains_are_the_hovers() {
         let v_ad = D.duct_velocity_gain() * hover_speed();
         let lift_per_rad = D.vane_force_factor() * D.vane_lift_slope * v_ad * v_ad;
+        let (p, _) = defaults();
         let derived = [
             // the inlet's momentum drag ρ S_d v_ad |z_m| per m/s, cancelled by the vane pair
             (
-                V::MomentumDragCompensation,
+                "momentum_drag_compensation",
+                p.momentum_drag_compensation,
                 D.air_density * D.duct_area * v_ad * -D.inlet_z / pair_moment_per_rad(),
             ),
             // the rotor's gyroscopic couple I_th ω_hover per rad/s
             (
-                V::GyroDecoupling,
+                "gyro_decoupling",
+                p.gyro_decoupling,
                 D.rotor_inertia * hover_speed() / pair_moment_per_rad(),
             ),
             // the spin-up's reaction I_th per rad/s², cancelled by the four vanes' yaw moment
             (
-                V::SpinUpCompensation,
+                "spin_up_compensation",
+                p.spin_up_compensation,
                 D.rotor_inertia / (4.0 * lift_per_rad * D.vane_arm),
             ),
         ];
-        for (v, hover) in derived {
-            let default = start(v);
+        for (name, default, hover) in derived {
             assert!(
                 ((default - hover) / hover).abs() < 0.01,
-                "{v:?}: {default} vs {hover}"
+                "{name}: {default} vs {hover}"
             );
         }
     }
