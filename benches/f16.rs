@@ -4,24 +4,24 @@
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use flightfmu::fmi::{api, ffi, Log, Model, Values};
 use flightfmu::models::f16::dynamics::{evaluate, Airframe, Controls};
-use flightfmu::models::f16::fmu::V;
+use flightfmu::models::f16::fmu::{Inputs, TrimOutputs, Variables, VARIABLES};
 use flightfmu::models::f16::F16;
 use nalgebra::Vector3;
 
 /// A trimmed F-16 with its trim inputs set, and its values.
 fn trimmed() -> (F16, Values) {
-    let mut values = Values::start(V::VARIABLES);
+    let mut values = Values::start(Variables::ALL);
     let mut f16 = F16::new();
     f16.initialize(0.0, &mut values, &Log::silent()).unwrap();
-    for (input, trim) in [
-        (V::ThrottleCmd, V::TrimThrottle),
-        (V::ElevatorCmd, V::TrimElevator),
-        (V::AileronCmd, V::TrimAileron),
-        (V::RudderCmd, V::TrimRudder),
-    ] {
-        let value = values.real(trim);
-        values.set_real(input, value);
-    }
+    let trim = VARIABLES.trim.read(&values);
+    let inputs = Inputs {
+        throttle_cmd: trim.trim_throttle,
+        elevator_cmd: trim.trim_elevator,
+        aileron_cmd: trim.trim_aileron,
+        rudder_cmd: trim.trim_rudder,
+        ..VARIABLES.inputs.read(&values)
+    };
+    VARIABLES.inputs.write(&mut values, &inputs);
     (f16, values)
 }
 
@@ -54,7 +54,7 @@ fn benches(c: &mut Criterion) {
     // Flights restart from trim every 2000 steps (10 s), so that the unstable bare airframe
     // never drifts far from where it is measured.
     let (start, values) = trimmed();
-    let h = values.real(V::SolverStep);
+    let h = VARIABLES.parameters.read(&values).solver_step;
     c.bench_function("f16 RK4 step (airframe, servos, engine)", |b| {
         b.iter_custom(|iters| {
             let mut f16 = start.clone();
@@ -96,17 +96,19 @@ fn benches(c: &mut Criterion) {
         api::exit_initialization_mode::<F16>(inst);
         let (trims, inputs) = (
             [
-                V::TrimThrottle as u32,
-                V::TrimElevator as u32,
-                V::TrimAileron as u32,
-                V::TrimRudder as u32,
-            ],
+                TrimOutputs::trim_throttle,
+                TrimOutputs::trim_elevator,
+                TrimOutputs::trim_aileron,
+                TrimOutputs::trim_rudder,
+            ]
+            .map(|field| VARIABLES.trim.vr(field)),
             [
-                V::ThrottleCmd as u32,
-                V::ElevatorCmd as u32,
-                V::AileronCmd as u32,
-                V::RudderCmd as u32,
-            ],
+                Inputs::throttle_cmd,
+                Inputs::elevator_cmd,
+                Inputs::aileron_cmd,
+                Inputs::rudder_cmd,
+            ]
+            .map(|field| VARIABLES.inputs.vr(field)),
         );
         let mut u = [0.0; 4];
         api::get_real::<F16>(inst, trims.as_ptr(), 4, u.as_mut_ptr());

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DuctedFan" guid="{4e06a213-650f-8d39-661b-62fdb017c176}" description="Ducted-fan VTOL plant of Yoshitani et al. (propeller at the top, fixed anti-torque vanes, four control vanes): vane lift and drag, body drag ~ V^1.3, momentum drag, rotor gyroscopics, motor and servo dynamics, ground contact, hover trim at initialization" version="0.1.0" generationTool="flightfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DuctedFan" guid="{6f89fa9c-2bc5-b533-d222-5cda8e44eb9e}" description="Ducted-fan VTOL plant of Yoshitani et al. (propeller at the top, fixed anti-torque vanes, four control vanes): vane lift and drag, body drag ~ V^1.3, momentum drag, rotor gyroscopics, motor and servo dynamics, ground contact, hover trim at initialization" version="0.1.0" generationTool="flightfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DuctedFan" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -120,7 +120,7 @@
     <ScalarVariable name="vane_drag_slope" valueReference="18" description="c_dvdelta: vane drag F_dvi = 0.5 rho (c_dv0 + c_dvdelta |delta_i|) v_ad^2 S_v" causality="parameter" variability="fixed">
       <Real unit="1/rad" min="0" start="0.52"/>
     </ScalarVariable>
-    <ScalarVariable name="vane_profile_drag" valueReference="19" description="c_dv0: zero-deflection drag coefficient of a vane (not in the paper's formula; params.json estimates 0.02)" causality="parameter" variability="fixed">
+    <ScalarVariable name="vane_profile_drag" valueReference="19" description="c_dv0: zero-deflection drag coefficient of a vane (not in the paper's formula; about 0.02 would be plausible)" causality="parameter" variability="fixed">
       <Real unit="1" min="0" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="vane_limit" valueReference="20" description="Control-vane deflection limit, +-; commands beyond it are saturated" causality="parameter" variability="fixed">
@@ -243,13 +243,13 @@
     <ScalarVariable name="wind_d" valueReference="59" description="Velocity of the air mass over the ground, down" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="vt" valueReference="60" description="Airspeed (magnitude of the air-relative velocity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vt" valueReference="60" description="True airspeed (magnitude of the velocity relative to the air)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha" valueReference="61" description="Angle of attack atan2(w, u): 0 in edgewise flight, -90 deg climbing vertically, 0 at zero airspeed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha" valueReference="61" description="Angle of attack atan2(w, u) (-90 deg climbing vertically; 0 at zero airspeed)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="beta" valueReference="62" description="Sideslip angle atan2(v, sqrt(u^2 + w^2)); 0 at zero airspeed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="beta" valueReference="62" description="Sideslip angle atan2(v, sqrt(u^2 + w^2)) (0 at zero airspeed)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="phi" valueReference="63" description="Roll angle (3-2-1 Euler)" causality="output" variability="continuous" initial="calculated">
@@ -303,7 +303,7 @@
     <ScalarVariable name="ay" valueReference="79" description="Specific force at the c.g., body y (accelerometer)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="az" valueReference="80" description="Specific force at the c.g., body z (accelerometer; -g in hover and at rest)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="az" valueReference="80" description="Specific force at the c.g., body z (accelerometer; -g in steady level flight, in hover and at rest on the ground)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="vane1" valueReference="81" description="Deflection of control vane 1" causality="output" variability="continuous" initial="calculated">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="F16" guid="{43346b5a-ba03-806d-8e90-34ca94f81724}" description="Stevens &amp; Lewis F-16 6-DOF nonlinear plant (NASA TP-1538 data) with servos, engine power lag, standard atmosphere, wind input and trim at initialization" version="0.1.0" generationTool="flightfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="F16" guid="{6a43e617-3670-3b3e-d580-9f14eebb31af}" description="Stevens &amp; Lewis F-16 6-DOF nonlinear plant (NASA TP-1538 data) with servos, engine power lag, standard atmosphere, wind input and trim at initialization" version="0.1.0" generationTool="flightfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="F16" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -156,13 +156,13 @@
     <ScalarVariable name="wind_d" valueReference="35" description="Velocity of the air mass over the ground, down" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="vt" valueReference="36" description="True airspeed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vt" valueReference="36" description="True airspeed (magnitude of the velocity relative to the air)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha" valueReference="37" description="Angle of attack" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha" valueReference="37" description="Angle of attack atan2(w, u) (-90 deg climbing vertically; 0 at zero airspeed)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="beta" valueReference="38" description="Sideslip angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="beta" valueReference="38" description="Sideslip angle atan2(v, sqrt(u^2 + w^2)) (0 at zero airspeed)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="phi" valueReference="39" description="Roll angle (3-2-1 Euler)" causality="output" variability="continuous" initial="calculated">
@@ -189,7 +189,7 @@
     <ScalarVariable name="pos_e" valueReference="46" description="Position east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="h" valueReference="47" description="Altitude (positive up)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="h" valueReference="47" description="Altitude of the c.g. (positive up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="vel_n" valueReference="48" description="Ground velocity north" causality="output" variability="continuous" initial="calculated">
@@ -216,7 +216,7 @@
     <ScalarVariable name="ay" valueReference="55" description="Specific force at the c.g., body y (accelerometer)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="az" valueReference="56" description="Specific force at the c.g., body z (accelerometer; -g in level flight)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="az" valueReference="56" description="Specific force at the c.g., body z (accelerometer; -g in steady level flight, in hover and at rest on the ground)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="mach" valueReference="57" description="Mach number" causality="output" variability="continuous" initial="calculated">

@@ -15,7 +15,7 @@ use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 
 use super::attitude::{quaternion_rate, Euler};
 use super::rk4::{rk4_step, OdeState};
-use crate::fmi::{Values, Variable};
+use crate::variables;
 
 /// Position, velocity, attitude and rates of the body.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -285,81 +285,87 @@ pub fn air_angle_rates(v_air: &Vector3<f64>, v_air_dot: &Vector3<f64>) -> (f64, 
     (vt_dot, alpha_dot, beta_dot)
 }
 
-/// How many [`standard_outputs`] there are.
-pub const STANDARD_OUTPUT_COUNT: usize = 21;
-
-/// The outputs of every plant, in this order: `vt, alpha, beta` (of the air-relative velocity
-/// `v_air`), `phi, theta, psi`, `p, q, r`, `pos_n, pos_e, h`, `vel_n, vel_e, vel_d` (ground
-/// velocity), `u, v, w` (`v_air`), `ax, ay, az` (the specific force).
-pub fn standard_outputs(
-    x: &RigidBody,
-    v_air: &Vector3<f64>,
-    specific_force: &Vector3<f64>,
-) -> [f64; STANDARD_OUTPUT_COUNT] {
-    let (vt, alpha, beta) = air_angles(v_air);
-    let euler = Euler::from_quaternion(&x.attitude);
-    let vel_ned = x.ground_velocity();
-    [
-        vt,
-        alpha,
-        beta,
-        euler.phi,
-        euler.theta,
-        euler.psi,
-        x.omega.x,
-        x.omega.y,
-        x.omega.z,
-        x.pos_ned.x,
-        x.pos_ned.y,
-        x.altitude(),
-        vel_ned.x,
-        vel_ned.y,
-        vel_ned.z,
-        v_air.x,
-        v_air.y,
-        v_air.z,
-        specific_force.x,
-        specific_force.y,
-        specific_force.z,
-    ]
-}
-
-/// The names of the [`standard_outputs`], in their order: a plant declares them in this
-/// order, one after the other.
-pub const STANDARD_OUTPUT_NAMES: [&str; STANDARD_OUTPUT_COUNT] = [
-    "vt", "alpha", "beta", "phi", "theta", "psi", "p", "q", "r", "pos_n", "pos_e", "h", "vel_n",
-    "vel_e", "vel_d", "u", "v", "w", "ax", "ay", "az",
-];
-
-/// Writes the [`standard_outputs`] to the variables from `first` on.
-pub fn write_standard_outputs(
-    values: &mut Values,
-    first: impl Into<u32>,
-    x: &RigidBody,
-    v_air: &Vector3<f64>,
-    specific_force: &Vector3<f64>,
-) {
-    let first = first.into();
-    for (vr, value) in (first..).zip(standard_outputs(x, v_air, specific_force)) {
-        values.set_real(vr, value);
+variables! {
+    /// The outputs of every plant's rigid body, declared once and placed in each plant's
+    /// variables.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct RigidBodyOutputs {
+        /// True airspeed (magnitude of the velocity relative to the air)
+        vt: f64 = output("m/s"),
+        /// Angle of attack atan2(w, u) (-90 deg climbing vertically; 0 at zero airspeed)
+        alpha: f64 = output("rad"),
+        /// Sideslip angle atan2(v, sqrt(u^2 + w^2)) (0 at zero airspeed)
+        beta: f64 = output("rad"),
+        /// Roll angle (3-2-1 Euler)
+        phi: f64 = output("rad"),
+        /// Pitch angle (3-2-1 Euler)
+        theta: f64 = output("rad"),
+        /// Heading (3-2-1 Euler), in (-pi, pi]
+        psi: f64 = output("rad"),
+        /// Roll rate, body x
+        p: f64 = output("rad/s"),
+        /// Pitch rate, body y
+        q: f64 = output("rad/s"),
+        /// Yaw rate, body z
+        r: f64 = output("rad/s"),
+        /// Position north
+        pos_n: f64 = output("m"),
+        /// Position east
+        pos_e: f64 = output("m"),
+        /// Altitude of the c.g. (positive up)
+        h: f64 = output("m"),
+        /// Ground velocity north
+        vel_n: f64 = output("m/s"),
+        /// Ground velocity east
+        vel_e: f64 = output("m/s"),
+        /// Ground velocity down
+        vel_d: f64 = output("m/s"),
+        /// Body-x velocity relative to the air
+        u: f64 = output("m/s"),
+        /// Body-y velocity relative to the air
+        v: f64 = output("m/s"),
+        /// Body-z velocity relative to the air
+        w: f64 = output("m/s"),
+        /// Specific force at the c.g., body x (accelerometer)
+        ax: f64 = output("m/s2"),
+        /// Specific force at the c.g., body y (accelerometer)
+        ay: f64 = output("m/s2"),
+        /// Specific force at the c.g., body z (accelerometer; -g in steady level flight, in
+        /// hover and at rest on the ground)
+        az: f64 = output("m/s2"),
     }
 }
 
-/// Whether `variables` declare the [`standard_outputs`] from `first` on, in their order.
-pub fn check_standard_outputs(variables: &[Variable], first: impl Into<u32>) -> Result<(), String> {
-    let first = first.into() as usize;
-    let declared: Vec<&str> = variables
-        .iter()
-        .skip(first)
-        .take(STANDARD_OUTPUT_COUNT)
-        .map(|v| v.name)
-        .collect();
-    if declared == STANDARD_OUTPUT_NAMES {
-        Ok(())
-    } else {
-        Err(format!(
-            "from value reference {first} on: {declared:?}, not {STANDARD_OUTPUT_NAMES:?}"
-        ))
+impl RigidBodyOutputs {
+    /// The outputs of body `x` with the air-relative velocity `v_air` (body axes) and the
+    /// specific force `specific_force` (body axes).
+    pub fn of(x: &RigidBody, v_air: &Vector3<f64>, specific_force: &Vector3<f64>) -> Self {
+        let (vt, alpha, beta) = air_angles(v_air);
+        let euler = Euler::from_quaternion(&x.attitude);
+        let vel_ned = x.ground_velocity();
+        RigidBodyOutputs {
+            vt,
+            alpha,
+            beta,
+            phi: euler.phi,
+            theta: euler.theta,
+            psi: euler.psi,
+            p: x.omega.x,
+            q: x.omega.y,
+            r: x.omega.z,
+            pos_n: x.pos_ned.x,
+            pos_e: x.pos_ned.y,
+            h: x.altitude(),
+            vel_n: vel_ned.x,
+            vel_e: vel_ned.y,
+            vel_d: vel_ned.z,
+            u: v_air.x,
+            v: v_air.y,
+            w: v_air.z,
+            ax: specific_force.x,
+            ay: specific_force.y,
+            az: specific_force.z,
+        }
     }
 }
 
@@ -627,29 +633,21 @@ mod tests {
     }
 
     #[test]
-    fn the_standard_outputs_are_the_body_in_its_named_order() {
+    fn the_outputs_are_the_body_seen_in_the_wind() {
         let x = tumbling();
         let wind = Vector3::new(-3.0, 1.0, 0.0);
         let v_air = x.air_velocity(&wind);
         let force = Vector3::new(0.1, 0.2, -9.8);
-        let out = standard_outputs(&x, &v_air, &force);
-        let at = |name: &str| {
-            out[STANDARD_OUTPUT_NAMES
-                .iter()
-                .position(|n| *n == name)
-                .unwrap()]
-        };
+        let out = RigidBodyOutputs::of(&x, &v_air, &force);
         let euler = Euler::from_quaternion(&x.attitude);
         assert_eq!(
-            (at("phi"), at("theta"), at("psi")),
+            (out.phi, out.theta, out.psi),
             (euler.phi, euler.theta, euler.psi)
         );
-        assert_eq!(at("h"), 100.0);
-        assert_eq!((at("u"), at("v"), at("w")), (v_air.x, v_air.y, v_air.z));
-        assert_eq!(at("q"), 2.0);
-        assert_eq!(at("az"), -9.8);
-        let ground = Vector3::new(at("vel_n"), at("vel_e"), at("vel_d"));
+        assert_eq!((out.h, out.q, out.az), (100.0, 2.0, -9.8));
+        assert_eq!((out.u, out.v, out.w), (v_air.x, v_air.y, v_air.z));
+        let ground = Vector3::new(out.vel_n, out.vel_e, out.vel_d);
         assert!((ground - (x.attitude * v_air + wind)).amax() < 1e-14);
-        assert!((at("vt") - v_air.norm()).abs() < 1e-14);
+        assert!((out.vt - v_air.norm()).abs() < 1e-14);
     }
 }

@@ -13,7 +13,7 @@ use nalgebra::{Vector3, Vector4};
 
 use super::actuators::Motor;
 use super::ground;
-use super::params::DuctedFanParams;
+use super::params::{DuctedFanParams, Ground};
 use crate::math::control::Servo;
 use crate::math::rigid_body::{
     Inertia, Load, MassProperties, PlantState, RigidBody, RigidBodyRates,
@@ -127,6 +127,7 @@ pub struct Evaluation {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Plant {
     pub params: DuctedFanParams,
+    pub ground: Ground,
     /// Mass and inertia (J_xz = 0: axisymmetric).
     pub body: MassProperties,
     /// k_v, m/rad.
@@ -136,9 +137,10 @@ pub struct Plant {
 }
 
 impl Plant {
-    pub fn new(params: DuctedFanParams) -> Self {
+    pub fn new(params: DuctedFanParams, ground: Ground) -> Self {
         Plant {
             params,
+            ground,
             body: MassProperties {
                 mass: params.mass,
                 inertia: Inertia::new(params.inertia_x, params.inertia_y, params.inertia_z, 0.0),
@@ -234,7 +236,7 @@ pub fn evaluate(x: &State, u: &Commands, plant: &Plant) -> Evaluation {
         &to_ned,
         &body.vel_body,
         &body.omega,
-        &p.ground,
+        &plant.ground,
     );
     let aero = vane_load(&x.vanes, duct_velocity, p)
         + body_drag(&v_air, p)
@@ -265,17 +267,18 @@ pub(crate) mod tests {
     use super::*;
     use crate::math::attitude::Euler;
     use nalgebra::UnitQuaternion;
+    use std::sync::LazyLock;
 
-    pub const P: DuctedFanParams = DuctedFanParams::DEFAULT;
+    pub static P: LazyLock<DuctedFanParams> = LazyLock::new(DuctedFanParams::default);
 
     pub fn plant() -> Plant {
-        Plant::new(P)
+        Plant::new(*P, Ground::default())
     }
 
     pub fn plant_in_the_air() -> Plant {
-        let mut p = P;
-        p.ground.enabled = false;
-        Plant::new(p)
+        let mut plant = plant();
+        plant.ground.ground = false;
+        plant
     }
 
     pub fn hover_speed() -> f64 {
@@ -350,7 +353,7 @@ pub(crate) mod tests {
     fn vane_loads_are_the_readme_equations() {
         let vanes = Vector4::new(0.1, -0.2, 0.05, 0.3);
         let v_ad = 17.0;
-        let p = P;
+        let p = *P;
         let q_s = 0.5 * p.air_density * p.vane_area * v_ad * v_ad;
         let fl: Vec<f64> = vanes.iter().map(|d| q_s * p.vane_lift_slope * d).collect();
         let fd: Vec<f64> = vanes

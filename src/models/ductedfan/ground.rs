@@ -30,7 +30,7 @@ impl Contact {
 #[inline]
 pub fn depth(pos_ned: &Vector3<f64>, to_ned: &Matrix3<f64>, leg: &Vector3<f64>, g: &Ground) -> f64 {
     // the surface is at NED z = −height
-    pos_ned.z + to_ned.row(2).transpose().dot(leg) + g.height
+    pos_ned.z + to_ned.row(2).transpose().dot(leg) + g.ground_height
 }
 
 /// The contact load for a vehicle at `pos_ned` with body-to-NED matrix `to_ned`, ground
@@ -43,7 +43,7 @@ pub fn contact(
     omega: &Vector3<f64>,
     g: &Ground,
 ) -> Contact {
-    if !g.enabled {
+    if !g.ground {
         return Contact::NONE;
     }
     let mut total = Contact::NONE;
@@ -56,13 +56,13 @@ pub fn contact(
         let tip_velocity = to_ned * (vel_body + omega.cross(&leg));
         // Hunt-Crossley: the damping grows with the depth, so the force starts from zero at
         // touchdown; down is +z: a tip moving down (into the ground) is pushed harder
-        let normal = (d * (g.stiffness + g.damping * tip_velocity.z)).max(0.0);
+        let normal = (d * (g.ground_stiffness + g.ground_damping * tip_velocity.z)).max(0.0);
         if normal == 0.0 {
             continue;
         }
         let (vn, ve) = (tip_velocity.x, tip_velocity.y);
-        let friction =
-            -g.friction * normal / (vn * vn + ve * ve + g.slip_velocity * g.slip_velocity).sqrt();
+        let friction = -g.ground_friction * normal
+            / (vn * vn + ve * ve + g.ground_slip_velocity * g.ground_slip_velocity).sqrt();
         let force_ned = Vector3::new(friction * vn, friction * ve, -normal);
         let force = to_ned.transpose() * force_ned;
         total.force += force;
@@ -76,7 +76,9 @@ pub fn contact(
 mod tests {
     use super::*;
 
-    const GROUND: Ground = Ground::DEFAULT;
+    use std::sync::LazyLock;
+
+    static GROUND: LazyLock<Ground> = LazyLock::new(Ground::default);
 
     #[test]
     fn a_level_vehicle_pressed_into_the_ground_is_pushed_straight_up() {
@@ -88,7 +90,7 @@ mod tests {
             &Vector3::zeros(),
             &GROUND,
         );
-        assert!((c.normal - 4.0 * GROUND.stiffness * 0.01).abs() < 1e-9);
+        assert!((c.normal - 4.0 * GROUND.ground_stiffness * 0.01).abs() < 1e-9);
         assert!((c.force - Vector3::new(0.0, 0.0, -c.normal)).amax() < 1e-12);
         assert_eq!(c.moment, Vector3::zeros());
     }
@@ -131,8 +133,8 @@ mod tests {
         );
         let horizontal = Vector3::new(c.force.x, c.force.y, 0.0);
         assert!(horizontal.dot(&sliding) < 0.0);
-        assert!(horizontal.norm() <= GROUND.friction * c.normal);
-        assert!(horizontal.norm() > 0.99 * GROUND.friction * c.normal);
+        assert!(horizontal.norm() <= GROUND.ground_friction * c.normal);
+        assert!(horizontal.norm() > 0.99 * GROUND.ground_friction * c.normal);
         // friction at the tips, below the c.g., tips the vehicle forward when it slides
         // forward: a nose-down moment
         let forward = Vector3::new(1.0, 0.0, 0.0);
@@ -149,8 +151,8 @@ mod tests {
     #[test]
     fn switched_off_the_ground_is_not_there() {
         let ground = Ground {
-            enabled: false,
-            ..GROUND
+            ground: false,
+            ..*GROUND
         };
         let deep = Vector3::new(0.0, 0.0, 1.0);
         let c = contact(

@@ -3,15 +3,19 @@
 //!
 //! The paper's equations with the signs that r × F gives (written out in `documentation.html`)
 //! and the parameter set of `docs/data.md`. Physics as pure functions, in SI: [`params`] (the
-//! parameter set and its sources), [`actuators`] (vane servos, motor), [`ground`] (the legs' contact),
-//! [`dynamics`] (the loads and the rigid body, quaternion attitude, constant wind) and
-//! [`trim`] (hover or rest on the ground at initialization); [`fmu`] is DuctedFan.fmu.
+//! parameter set and its sources, declared once as the FMU's parameters), [`actuators`] (the
+//! motor), [`ground`] (the legs' contact), [`dynamics`] (the loads on the rigid body of
+//! [`crate::math::rigid_body`]) and [`trim`] (hover or rest on the ground at initialization);
+//! [`fmu`] is DuctedFan.fmu, and `scenarios` flies it (takeoff, landing, hover, ground
+//! contact) in the tests.
 
 pub mod actuators;
 pub mod dynamics;
 pub mod fmu;
 pub mod ground;
 pub mod params;
+#[cfg(test)]
+mod scenarios;
 pub mod trim;
 
 pub use fmu::DuctedFan;

@@ -98,12 +98,12 @@ pub fn hover(req: &HoverRequest, plant: &Plant) -> Result<Hover, String> {
         rotor_speed: plant.motor.saturate(hover_speed),
         vanes: req.vanes,
     };
-    let g = &p.ground;
+    let g = &plant.ground;
     let altitude = -req.pos_ned.z;
-    let on_ground = g.enabled && altitude - g.leg_depth <= g.height;
+    let on_ground = g.ground && altitude - g.leg_depth <= g.ground_height;
     let mut leg_compression = 0.0;
     if on_ground {
-        if g.stiffness <= 0.0 {
+        if g.ground_stiffness <= 0.0 {
             return Err(
                 "the vehicle starts on the ground, but ground_stiffness 0 cannot carry it".into(),
             );
@@ -112,9 +112,9 @@ pub fn hover(req: &HoverRequest, plant: &Plant) -> Result<Hover, String> {
         let net_thrust =
             (p.thrust_coefficient - vane_drag_per_speed_squared(&req.vanes, p)) * omega * omega;
         let load = p.mass * p.gravity + vertical_body_drag(&req.wind_ned, p) - net_thrust;
-        leg_compression = load.max(0.0) / (4.0 * g.stiffness);
+        leg_compression = load.max(0.0) / (4.0 * g.ground_stiffness);
         state.rotor_speed = omega;
-        state.body.pos_ned.z = -(g.height + g.leg_depth - leg_compression);
+        state.body.pos_ned.z = -(g.ground_height + g.leg_depth - leg_compression);
     }
     let commands = Commands {
         vanes: req.vanes,
@@ -194,16 +194,18 @@ mod tests {
 
     #[test]
     fn starting_on_the_ground_rests_on_compressed_legs() {
-        let g = P.ground;
+        let g = plant().ground;
         let mut req = request(0.0);
         req.rotor_speed_on_ground = 600.0;
         let h = hover(&req, &plant()).unwrap();
         assert!(h.on_ground);
         assert_eq!(h.state.rotor_speed, 600.0);
-        let expected =
-            (P.mass * P.gravity - P.thrust_coefficient * 600.0 * 600.0) / (4.0 * g.stiffness);
+        let expected = (P.mass * P.gravity - P.thrust_coefficient * 600.0 * 600.0)
+            / (4.0 * g.ground_stiffness);
         assert!((h.leg_compression - expected).abs() < 1e-15);
-        assert!((-h.state.body.pos_ned.z - (g.height + g.leg_depth - expected)).abs() < 1e-15);
+        assert!(
+            (-h.state.body.pos_ned.z - (g.ground_height + g.leg_depth - expected)).abs() < 1e-15
+        );
         assert!(h.residual < 1e-12, "{}", h.residual);
         // the hover speed is still reported for the controller
         assert!((h.rotor_speed - 1032.0).abs() < 1.0);
@@ -215,7 +217,7 @@ mod tests {
     #[test]
     fn the_paper_scenario_hovers_at_0_m_over_ground_at_minus_10_m() {
         let mut plant = plant();
-        plant.params.ground.height = -10.0;
+        plant.ground.ground_height = -10.0;
         let h = hover(&request(0.0), &plant).unwrap();
         assert!(!h.on_ground && h.residual < 1e-12);
         assert_eq!(h.state.body.pos_ned.z, 0.0);
@@ -223,7 +225,7 @@ mod tests {
 
     #[test]
     fn vanes_dragging_more_than_the_rotor_pushes_cannot_hover() {
-        let mut p = P;
+        let mut p = *P;
         p.vane_drag_slope = 1e3;
         let e = hover_rotor_speed(&Vector4::repeat(0.4), &Vector3::zeros(), &p).unwrap_err();
         assert!(e.contains("cannot hover"), "{e}");

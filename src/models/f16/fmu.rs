@@ -1,4 +1,4 @@
-//! F16.fmu: the F-16 plant behind the FMI layer. Variables per `INTERFACES.md`, SI units;
+//! F16.fmu: the F-16 plant behind the FMI layer. Variables per `docs/interfaces.md`, SI units;
 //! the airframe, servos and engine integrated together with RK4 at `solver_step`.
 
 use std::f64::consts::{FRAC_PI_2, PI};
@@ -9,14 +9,15 @@ use super::dynamics::{self, Airframe, Controls, State, StateDerivative};
 use super::trim::{self, TrimKind, TrimRequest};
 use crate::fmi::blob::{Reader, Writer};
 use crate::fmi::log::Severity;
-use crate::fmi::{Log, Model, ModelInfo, Values, Variable};
+use crate::fmi::{Log, Model, ModelInfo, Values};
 use crate::math::attitude::Euler;
 use crate::math::control::Servo;
 use crate::math::rigid_body::{
-    self, body_velocity, Integrated, PlantState, RigidBody, RigidBodyRates, SAVED_BODY_LEN,
+    self, body_velocity, Integrated, PlantState, RigidBody, RigidBodyOutputs, RigidBodyRates,
+    SAVED_BODY_LEN,
 };
 use crate::math::rk4::substeps;
-use crate::model_variables;
+use crate::{model_variables, variables};
 
 const DEG: f64 = PI / 180.0;
 const FT: f64 = 0.3048;
@@ -27,87 +28,144 @@ const MAX_ALTITUDE: f64 = 43_000.0;
 /// The equations divide by the airspeed; below this the model is not defined.
 const MIN_AIRSPEED: f64 = 1.0;
 
+variables! {
+    /// The airframe, the initialization, the servos and the solver (fixed parameters).
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Parameters {
+        /// Centre-of-gravity position, fraction of the mean aerodynamic chord (the book's data:
+        /// trims at 0.30, 0.35, 0.38)
+        xcg: f64 = parameter("1", 0.35).range(0.1, 0.6),
+        /// Initialization: 0 start from the _0 state; 1 wings-level steady flight at trim_gamma; 2
+        /// coordinated turn at trim_turn_rate; 3 pull-up at trim_pitch_rate
+        trim_mode: i32 = integer_parameter(1).range(0.0, 3.0),
+        /// Flight-path angle of the trim (modes 1-3)
+        trim_gamma: f64 = parameter("rad", 0.0).range(-FRAC_PI_2, FRAC_PI_2),
+        /// Turn rate (heading rate) of the coordinated-turn trim (mode 2)
+        trim_turn_rate: f64 = parameter("rad/s", 0.0),
+        /// Pitch rate of the pull-up trim (mode 3)
+        trim_pitch_rate: f64 = parameter("rad/s", 0.0),
+        /// Initial true airspeed (kept by every trim mode)
+        vt_0: f64 = parameter("m/s", 502.0 * FT).range(MIN_AIRSPEED, 1000.0),
+        /// Initial angle of attack (trim_mode 0)
+        alpha_0: f64 = parameter("rad", 0.0).range(-PI, PI),
+        /// Initial sideslip angle (trim_mode 0)
+        beta_0: f64 = parameter("rad", 0.0).range(-FRAC_PI_2, FRAC_PI_2),
+        /// Initial roll angle (trim_mode 0)
+        phi_0: f64 = parameter("rad", 0.0).range(-PI, PI),
+        /// Initial pitch angle (trim_mode 0)
+        theta_0: f64 = parameter("rad", 0.0).range(-FRAC_PI_2, FRAC_PI_2),
+        /// Initial heading (kept by every trim mode)
+        psi_0: f64 = parameter("rad", 0.0).range(-2.0 * PI, 2.0 * PI),
+        /// Initial roll rate (trim_mode 0)
+        p_0: f64 = parameter("rad/s", 0.0),
+        /// Initial pitch rate (trim_mode 0)
+        q_0: f64 = parameter("rad/s", 0.0),
+        /// Initial yaw rate (trim_mode 0)
+        r_0: f64 = parameter("rad/s", 0.0),
+        /// Initial position north
+        pos_n_0: f64 = parameter("m", 0.0),
+        /// Initial position east
+        pos_e_0: f64 = parameter("m", 0.0),
+        /// Initial altitude above sea level (positive up)
+        h_0: f64 = parameter("m", 0.0).range(-1000.0, MAX_ALTITUDE),
+        /// Initial engine power, percent (trim_mode 0)
+        power_0: f64 = parameter("%", 0.0).range(0.0, 100.0),
+        /// true: first-order servos with position and rate limits; false: the commands are the
+        /// deflections
+        actuators: bool = boolean_parameter(true),
+        /// Elevator servo reciprocal time constant
+        elevator_bandwidth: f64 = parameter("1/s", 20.2).range(1e-3, f64::INFINITY),
+        /// Elevator deflection limit, +-
+        elevator_limit: f64 = parameter("rad", 25.0 * DEG).range(0.0, FRAC_PI_2),
+        /// Elevator rate limit, +-
+        elevator_rate_limit: f64 = parameter("rad/s", 60.0 * DEG).range(1e-6, f64::INFINITY),
+        /// Aileron servo reciprocal time constant
+        aileron_bandwidth: f64 = parameter("1/s", 20.2).range(1e-3, f64::INFINITY),
+        /// Aileron deflection limit, +-
+        aileron_limit: f64 = parameter("rad", 21.5 * DEG).range(0.0, FRAC_PI_2),
+        /// Aileron rate limit, +-
+        aileron_rate_limit: f64 = parameter("rad/s", 80.0 * DEG).range(1e-6, f64::INFINITY),
+        /// Rudder servo reciprocal time constant
+        rudder_bandwidth: f64 = parameter("1/s", 20.2).range(1e-3, f64::INFINITY),
+        /// Rudder deflection limit, +-
+        rudder_limit: f64 = parameter("rad", 30.0 * DEG).range(0.0, FRAC_PI_2),
+        /// Rudder rate limit, +-
+        rudder_rate_limit: f64 = parameter("rad/s", 120.0 * DEG).range(1e-6, f64::INFINITY),
+        /// Largest internal RK4 step; each communication step is split into equal steps no longer
+        /// than this
+        solver_step: f64 = parameter("s", 0.005).range(1e-5, 0.05),
+    }
+
+    /// The commands and the wind, held over a communication step.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Inputs {
+        /// Throttle command, 0..1 (saturated to 0..1)
+        throttle_cmd: f64 = input("1", 0.0),
+        /// Elevator command, + nose down (saturated by the servo)
+        elevator_cmd: f64 = input("rad", 0.0),
+        /// Aileron command, + roll left (saturated by the servo)
+        aileron_cmd: f64 = input("rad", 0.0),
+        /// Rudder command, + yaw left (saturated by the servo)
+        rudder_cmd: f64 = input("rad", 0.0),
+        /// Velocity of the air mass over the ground, north (a wind from the north is negative)
+        wind_n: f64 = input("m/s", 0.0),
+        /// Velocity of the air mass over the ground, east
+        wind_e: f64 = input("m/s", 0.0),
+        /// Velocity of the air mass over the ground, down
+        wind_d: f64 = input("m/s", 0.0),
+    }
+
+    /// What the F-16 computes beside its rigid body's outputs.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Outputs {
+        /// Mach number
+        mach: f64 = output("1"),
+        /// Dynamic pressure
+        qbar: f64 = output("Pa"),
+        /// Normal load factor -az/g (1 in level flight)
+        nz: f64 = output("1"),
+        /// Engine power, percent
+        power: f64 = output("%"),
+        /// Engine thrust along body x
+        thrust: f64 = output("N"),
+        /// Elevator deflection
+        elevator: f64 = output("rad"),
+        /// Aileron deflection
+        aileron: f64 = output("rad"),
+        /// Rudder deflection
+        rudder: f64 = output("rad"),
+    }
+
+    /// The trim's controls, fixed at initialization.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct TrimOutputs {
+        /// Trim throttle (with trim_mode 0: the throttle_cmd start value); may exceed 1 where the
+        /// trim needs more than full throttle
+        trim_throttle: f64 = discrete_output("1"),
+        /// Trim elevator (with trim_mode 0: the elevator_cmd start value)
+        trim_elevator: f64 = discrete_output("rad"),
+        /// Trim aileron (with trim_mode 0: the aileron_cmd start value)
+        trim_aileron: f64 = discrete_output("rad"),
+        /// Trim rudder (with trim_mode 0: the rudder_cmd start value)
+        trim_rudder: f64 = discrete_output("rad"),
+    }
+}
+
 model_variables! {
-    pub enum V {
-        // Parameters
-        Xcg = Variable::parameter("xcg", "1", 0.35, "Centre-of-gravity position, fraction of the mean aerodynamic chord (the book's data: trims at 0.30, 0.35, 0.38)").range(0.1, 0.6),
-        TrimMode = Variable::integer_parameter("trim_mode", 1, "Initialization: 0 start from the _0 state; 1 wings-level steady flight at trim_gamma; 2 coordinated turn at trim_turn_rate; 3 pull-up at trim_pitch_rate").range(0.0, 3.0),
-        TrimGamma = Variable::parameter("trim_gamma", "rad", 0.0, "Flight-path angle of the trim (modes 1-3)").range(-FRAC_PI_2, FRAC_PI_2),
-        TrimTurnRate = Variable::parameter("trim_turn_rate", "rad/s", 0.0, "Turn rate (heading rate) of the coordinated-turn trim (mode 2)"),
-        TrimPitchRate = Variable::parameter("trim_pitch_rate", "rad/s", 0.0, "Pitch rate of the pull-up trim (mode 3)"),
-        Vt0 = Variable::parameter("vt_0", "m/s", 502.0 * FT, "Initial true airspeed (kept by every trim mode)").range(MIN_AIRSPEED, 1000.0),
-        Alpha0 = Variable::parameter("alpha_0", "rad", 0.0, "Initial angle of attack (trim_mode 0)").range(-PI, PI),
-        Beta0 = Variable::parameter("beta_0", "rad", 0.0, "Initial sideslip angle (trim_mode 0)").range(-FRAC_PI_2, FRAC_PI_2),
-        Phi0 = Variable::parameter("phi_0", "rad", 0.0, "Initial roll angle (trim_mode 0)").range(-PI, PI),
-        Theta0 = Variable::parameter("theta_0", "rad", 0.0, "Initial pitch angle (trim_mode 0)").range(-FRAC_PI_2, FRAC_PI_2),
-        Psi0 = Variable::parameter("psi_0", "rad", 0.0, "Initial heading (kept by every trim mode)").range(-2.0 * PI, 2.0 * PI),
-        P0 = Variable::parameter("p_0", "rad/s", 0.0, "Initial roll rate (trim_mode 0)"),
-        Q0 = Variable::parameter("q_0", "rad/s", 0.0, "Initial pitch rate (trim_mode 0)"),
-        R0 = Variable::parameter("r_0", "rad/s", 0.0, "Initial yaw rate (trim_mode 0)"),
-        PosN0 = Variable::parameter("pos_n_0", "m", 0.0, "Initial position north"),
-        PosE0 = Variable::parameter("pos_e_0", "m", 0.0, "Initial position east"),
-        H0 = Variable::parameter("h_0", "m", 0.0, "Initial altitude above sea level (positive up)").range(-1000.0, MAX_ALTITUDE),
-        Power0 = Variable::parameter("power_0", "%", 0.0, "Initial engine power, percent (trim_mode 0)").range(0.0, 100.0),
-        Actuators = Variable::boolean_parameter("actuators", true, "true: first-order servos with position and rate limits; false: the commands are the deflections"),
-        ElevatorBandwidth = Variable::parameter("elevator_bandwidth", "1/s", 20.2, "Elevator servo reciprocal time constant").range(1e-3, f64::INFINITY),
-        ElevatorLimit = Variable::parameter("elevator_limit", "rad", 25.0 * DEG, "Elevator deflection limit, +-").range(0.0, FRAC_PI_2),
-        ElevatorRateLimit = Variable::parameter("elevator_rate_limit", "rad/s", 60.0 * DEG, "Elevator rate limit, +-").range(1e-6, f64::INFINITY),
-        AileronBandwidth = Variable::parameter("aileron_bandwidth", "1/s", 20.2, "Aileron servo reciprocal time constant").range(1e-3, f64::INFINITY),
-        AileronLimit = Variable::parameter("aileron_limit", "rad", 21.5 * DEG, "Aileron deflection limit, +-").range(0.0, FRAC_PI_2),
-        AileronRateLimit = Variable::parameter("aileron_rate_limit", "rad/s", 80.0 * DEG, "Aileron rate limit, +-").range(1e-6, f64::INFINITY),
-        RudderBandwidth = Variable::parameter("rudder_bandwidth", "1/s", 20.2, "Rudder servo reciprocal time constant").range(1e-3, f64::INFINITY),
-        RudderLimit = Variable::parameter("rudder_limit", "rad", 30.0 * DEG, "Rudder deflection limit, +-").range(0.0, FRAC_PI_2),
-        RudderRateLimit = Variable::parameter("rudder_rate_limit", "rad/s", 120.0 * DEG, "Rudder rate limit, +-").range(1e-6, f64::INFINITY),
-        SolverStep = Variable::parameter("solver_step", "s", 0.005, "Largest internal RK4 step; each communication step is split into equal steps no longer than this").range(1e-5, 0.05),
-        // Inputs
-        ThrottleCmd = Variable::input("throttle_cmd", "1", 0.0, "Throttle command, 0..1 (saturated to 0..1)"),
-        ElevatorCmd = Variable::input("elevator_cmd", "rad", 0.0, "Elevator command, + nose down (saturated by the servo)"),
-        AileronCmd = Variable::input("aileron_cmd", "rad", 0.0, "Aileron command, + roll left (saturated by the servo)"),
-        RudderCmd = Variable::input("rudder_cmd", "rad", 0.0, "Rudder command, + yaw left (saturated by the servo)"),
-        WindN = Variable::input("wind_n", "m/s", 0.0, "Velocity of the air mass over the ground, north (a wind from the north is negative)"),
-        WindE = Variable::input("wind_e", "m/s", 0.0, "Velocity of the air mass over the ground, east"),
-        WindD = Variable::input("wind_d", "m/s", 0.0, "Velocity of the air mass over the ground, down"),
-        // Outputs
-        Vt = Variable::output("vt", "m/s", "True airspeed"),
-        Alpha = Variable::output("alpha", "rad", "Angle of attack"),
-        Beta = Variable::output("beta", "rad", "Sideslip angle"),
-        Phi = Variable::output("phi", "rad", "Roll angle (3-2-1 Euler)"),
-        Theta = Variable::output("theta", "rad", "Pitch angle (3-2-1 Euler)"),
-        Psi = Variable::output("psi", "rad", "Heading (3-2-1 Euler), in (-pi, pi]"),
-        P = Variable::output("p", "rad/s", "Roll rate, body x"),
-        Q = Variable::output("q", "rad/s", "Pitch rate, body y"),
-        R = Variable::output("r", "rad/s", "Yaw rate, body z"),
-        PosN = Variable::output("pos_n", "m", "Position north"),
-        PosE = Variable::output("pos_e", "m", "Position east"),
-        H = Variable::output("h", "m", "Altitude (positive up)"),
-        VelN = Variable::output("vel_n", "m/s", "Ground velocity north"),
-        VelE = Variable::output("vel_e", "m/s", "Ground velocity east"),
-        VelD = Variable::output("vel_d", "m/s", "Ground velocity down"),
-        U = Variable::output("u", "m/s", "Body-x velocity relative to the air"),
-        Vb = Variable::output("v", "m/s", "Body-y velocity relative to the air"),
-        W = Variable::output("w", "m/s", "Body-z velocity relative to the air"),
-        Ax = Variable::output("ax", "m/s2", "Specific force at the c.g., body x (accelerometer)"),
-        Ay = Variable::output("ay", "m/s2", "Specific force at the c.g., body y (accelerometer)"),
-        Az = Variable::output("az", "m/s2", "Specific force at the c.g., body z (accelerometer; -g in level flight)"),
-        Mach = Variable::output("mach", "1", "Mach number"),
-        Qbar = Variable::output("qbar", "Pa", "Dynamic pressure"),
-        Nz = Variable::output("nz", "1", "Normal load factor -az/g (1 in level flight)"),
-        Power = Variable::output("power", "%", "Engine power, percent"),
-        Thrust = Variable::output("thrust", "N", "Engine thrust along body x"),
-        Elevator = Variable::output("elevator", "rad", "Elevator deflection"),
-        Aileron = Variable::output("aileron", "rad", "Aileron deflection"),
-        Rudder = Variable::output("rudder", "rad", "Rudder deflection"),
-        TrimThrottle = Variable::discrete_output("trim_throttle", "1", "Trim throttle (with trim_mode 0: the throttle_cmd start value); may exceed 1 where the trim needs more than full throttle"),
-        TrimElevator = Variable::discrete_output("trim_elevator", "rad", "Trim elevator (with trim_mode 0: the elevator_cmd start value)"),
-        TrimAileron = Variable::discrete_output("trim_aileron", "rad", "Trim aileron (with trim_mode 0: the aileron_cmd start value)"),
-        TrimRudder = Variable::discrete_output("trim_rudder", "rad", "Trim rudder (with trim_mode 0: the rudder_cmd start value)"),
+    /// F16's variables, in value-reference order.
+    pub const VARIABLES: Variables {
+        parameters: Parameters,
+        inputs: Inputs,
+        body: RigidBodyOutputs,
+        outputs: Outputs,
+        trim: TrimOutputs,
     }
 }
 
 pub static INFO: ModelInfo = ModelInfo::new(
     "F16",
     "Stevens & Lewis F-16 6-DOF nonlinear plant (NASA TP-1538 data) with servos, engine power lag, standard atmosphere, wind input and trim at initialization",
-    V::VARIABLES,
+    Variables::ALL,
     (0.0, 60.0, 0.01),
 );
 
@@ -190,33 +248,40 @@ struct Config {
 
 /// Commands held over a communication step.
 #[derive(Clone, Copy, Debug)]
-struct Inputs {
+struct Commands {
     throttle: f64,
     surfaces: Vector3<f64>,
     wind_ned: Vector3<f64>,
 }
 
 impl Config {
-    fn from(values: &Values) -> Self {
-        let servo = |bandwidth, limit, rate_limit| Servo {
-            bandwidth: values.real(bandwidth),
-            limit: values.real(limit),
-            rate_limit: values.real(rate_limit),
-        };
+    fn from(p: &Parameters) -> Self {
         Config {
-            airframe: Airframe::new(values.real(V::Xcg)),
-            actuators: values.boolean(V::Actuators),
+            airframe: Airframe::new(p.xcg),
+            actuators: p.actuators,
             servos: [
-                servo(V::ElevatorBandwidth, V::ElevatorLimit, V::ElevatorRateLimit),
-                servo(V::AileronBandwidth, V::AileronLimit, V::AileronRateLimit),
-                servo(V::RudderBandwidth, V::RudderLimit, V::RudderRateLimit),
+                Servo {
+                    bandwidth: p.elevator_bandwidth,
+                    limit: p.elevator_limit,
+                    rate_limit: p.elevator_rate_limit,
+                },
+                Servo {
+                    bandwidth: p.aileron_bandwidth,
+                    limit: p.aileron_limit,
+                    rate_limit: p.aileron_rate_limit,
+                },
+                Servo {
+                    bandwidth: p.rudder_bandwidth,
+                    limit: p.rudder_limit,
+                    rate_limit: p.rudder_rate_limit,
+                },
             ],
-            solver_step: values.real(V::SolverStep),
+            solver_step: p.solver_step,
         }
     }
 
     /// The deflections the airframe sees: the servo states, or the saturated commands.
-    fn deflections(&self, x: &AircraftState, u: &Inputs) -> Vector3<f64> {
+    fn deflections(&self, x: &AircraftState, u: &Commands) -> Vector3<f64> {
         if self.actuators {
             x.surfaces
         } else {
@@ -224,7 +289,7 @@ impl Config {
         }
     }
 
-    fn controls(&self, x: &AircraftState, u: &Inputs) -> Controls {
+    fn controls(&self, x: &AircraftState, u: &Commands) -> Controls {
         let d = self.deflections(x, u);
         Controls {
             throttle: u.throttle,
@@ -235,7 +300,7 @@ impl Config {
     }
 
     /// The plant's derivative: airframe, and servos when they are on.
-    fn derivative(&self, x: &AircraftState, u: &Inputs) -> AircraftRates {
+    fn derivative(&self, x: &AircraftState, u: &Commands) -> AircraftRates {
         let controls = self.controls(x, u);
         let airframe =
             dynamics::evaluate(&x.airframe, &controls, &u.wind_ned, &self.airframe).derivative;
@@ -248,23 +313,24 @@ impl Config {
     }
 }
 
-impl Inputs {
-    fn from(values: &Values) -> Self {
-        Inputs {
+impl Commands {
+    fn from(u: &Inputs) -> Self {
+        Commands {
             // Saturated here, at the boundary: the book model itself does not clamp.
-            throttle: values.real(V::ThrottleCmd).clamp(0.0, 1.0),
-            surfaces: Vector3::new(
-                values.real(V::ElevatorCmd),
-                values.real(V::AileronCmd),
-                values.real(V::RudderCmd),
-            ),
-            wind_ned: Vector3::new(
-                values.real(V::WindN),
-                values.real(V::WindE),
-                values.real(V::WindD),
-            ),
+            throttle: u.throttle_cmd.clamp(0.0, 1.0),
+            surfaces: Vector3::new(u.elevator_cmd, u.aileron_cmd, u.rudder_cmd),
+            wind_ned: Vector3::new(u.wind_n, u.wind_e, u.wind_d),
         }
     }
+
+    fn read(values: &Values) -> Self {
+        Commands::from(&VARIABLES.inputs.read(values))
+    }
+}
+
+/// Where every initialization starts: `pos_n_0`, `pos_e_0`, `h_0`.
+fn initial_position(p: &Parameters) -> Vector3<f64> {
+    Vector3::new(p.pos_n_0, p.pos_e_0, -p.h_0)
 }
 
 #[derive(Clone, Debug)]
@@ -299,91 +365,66 @@ impl F16 {
         Ok(())
     }
 
-    fn write_outputs(&self, values: &mut Values, inputs: &Inputs) {
+    fn write_outputs(&self, values: &mut Values, u: &Commands) {
         let x = &self.state.state;
-        let controls = self.config.controls(x, inputs);
-        let e = dynamics::evaluate(
-            &x.airframe,
-            &controls,
-            &inputs.wind_ned,
-            &self.config.airframe,
-        );
-        rigid_body::write_standard_outputs(
-            values,
-            V::Vt,
-            &x.airframe.body,
-            &e.v_air,
-            &e.specific_force,
-        );
-        let outputs = [
-            (V::Mach, e.air.mach),
-            (V::Qbar, e.air.qbar),
-            (V::Nz, -e.specific_force.z / self.config.airframe.g),
-            (V::Power, x.airframe.power),
-            (V::Thrust, e.thrust),
-            (V::Elevator, controls.elevator),
-            (V::Aileron, controls.aileron),
-            (V::Rudder, controls.rudder),
-        ];
-        for (vr, value) in outputs {
-            values.set_real(vr, value);
-        }
+        let controls = self.config.controls(x, u);
+        let e = dynamics::evaluate(&x.airframe, &controls, &u.wind_ned, &self.config.airframe);
+        let body = RigidBodyOutputs::of(&x.airframe.body, &e.v_air, &e.specific_force);
+        VARIABLES.body.write(values, &body);
+        let outputs = Outputs {
+            mach: e.air.mach,
+            qbar: e.air.qbar,
+            nz: -e.specific_force.z / self.config.airframe.g,
+            power: x.airframe.power,
+            thrust: e.thrust,
+            elevator: controls.elevator,
+            aileron: controls.aileron,
+            rudder: controls.rudder,
+        };
+        VARIABLES.outputs.write(values, &outputs);
     }
 
     /// The initial state from the `_0` parameters (trim_mode 0).
-    fn initial_state(values: &Values, wind_ned: &Vector3<f64>) -> State {
-        let attitude = Euler::new(
-            values.real(V::Phi0),
-            values.real(V::Theta0),
-            values.real(V::Psi0),
-        )
-        .to_quaternion();
-        let v_air = body_velocity(
-            values.real(V::Vt0),
-            values.real(V::Alpha0),
-            values.real(V::Beta0),
-        );
+    fn initial_state(p: &Parameters, wind_ned: &Vector3<f64>) -> State {
+        let attitude = Euler::new(p.phi_0, p.theta_0, p.psi_0).to_quaternion();
+        let v_air = body_velocity(p.vt_0, p.alpha_0, p.beta_0);
         State {
             body: RigidBody {
-                pos_ned: Vector3::new(
-                    values.real(V::PosN0),
-                    values.real(V::PosE0),
-                    -values.real(V::H0),
-                ),
+                pos_ned: initial_position(p),
                 vel_body: v_air + attitude.inverse() * wind_ned,
                 attitude,
-                omega: Vector3::new(values.real(V::P0), values.real(V::Q0), values.real(V::R0)),
+                omega: Vector3::new(p.p_0, p.q_0, p.r_0),
             },
-            power: values.real(V::Power0),
+            power: p.power_0,
         }
     }
 
     fn trimmed_state(
-        values: &Values,
+        p: &Parameters,
         config: &Config,
         wind_ned: &Vector3<f64>,
         log: &Log,
     ) -> Result<(State, Controls), String> {
-        let (kind, name) = match values.integer(V::TrimMode) {
+        let (kind, name) = match p.trim_mode {
             1 => (TrimKind::WingsLevel, "wings-level"),
             2 => (
                 TrimKind::Turn {
-                    turn_rate: values.real(V::TrimTurnRate),
+                    turn_rate: p.trim_turn_rate,
                 },
                 "coordinated turn",
             ),
             _ => (
                 TrimKind::PullUp {
-                    pitch_rate: values.real(V::TrimPitchRate),
+                    pitch_rate: p.trim_pitch_rate,
                 },
                 "pull-up",
             ),
         };
         let request = TrimRequest {
-            vt: values.real(V::Vt0),
-            altitude: values.real(V::H0),
-            gamma: values.real(V::TrimGamma),
-            psi: values.real(V::Psi0),
+            vt: p.vt_0,
+            altitude: p.h_0,
+            gamma: p.trim_gamma,
+            psi: p.psi_0,
             kind,
         };
         let t = trim::trim(&request, &config.airframe).map_err(|e| format!("{name} trim: {e}"))?;
@@ -414,11 +455,7 @@ impl F16 {
         }
         let mut state = t.state;
         let body = &mut state.body;
-        body.pos_ned = Vector3::new(
-            values.real(V::PosN0),
-            values.real(V::PosE0),
-            -values.real(V::H0),
-        );
+        body.pos_ned = initial_position(p);
         body.vel_body += body.attitude.inverse() * wind_ned;
         Ok((state, t.controls))
     }
@@ -428,7 +465,7 @@ impl F16 {
     /// Integrates from `time` over `step` with the inputs in `values` held, in equal RK4
     /// steps no longer than `solver_step`; on `Err` the state is unchanged.
     pub fn advance(&mut self, time: f64, step: f64, values: &Values) -> Result<(), String> {
-        let inputs = Inputs::from(values);
+        let inputs = Commands::read(values);
         let (n, h) = substeps(step, self.config.solver_step);
         let mut x = self.state;
         for i in 0..n {
@@ -447,31 +484,33 @@ impl Model for F16 {
     }
 
     fn new() -> Self {
-        let values = Values::start(V::VARIABLES);
-        let config = Config::from(&values);
-        let inputs = Inputs::from(&values);
+        let values = Values::start(Variables::ALL);
+        let p = VARIABLES.parameters.read(&values);
+        let inputs = Commands::read(&values);
         F16 {
-            config,
+            config: Config::from(&p),
             state: Integrated::new(AircraftState {
-                airframe: Self::initial_state(&values, &inputs.wind_ned),
+                airframe: Self::initial_state(&p, &inputs.wind_ned),
                 surfaces: Vector3::zeros(),
             }),
         }
     }
 
     fn initialize(&mut self, _time: f64, values: &mut Values, log: &Log) -> Result<(), String> {
-        let config = Config::from(values);
-        let inputs = Inputs::from(values);
-        let (airframe, trim) = if values.integer(V::TrimMode) == 0 {
+        let p = VARIABLES.parameters.read(values);
+        let u = VARIABLES.inputs.read(values);
+        let config = Config::from(&p);
+        let inputs = Commands::from(&u);
+        let (airframe, trim) = if p.trim_mode == 0 {
             let controls = Controls {
-                throttle: values.real(V::ThrottleCmd),
-                elevator: values.real(V::ElevatorCmd),
-                aileron: values.real(V::AileronCmd),
-                rudder: values.real(V::RudderCmd),
+                throttle: u.throttle_cmd,
+                elevator: u.elevator_cmd,
+                aileron: u.aileron_cmd,
+                rudder: u.rudder_cmd,
             };
-            (Self::initial_state(values, &inputs.wind_ned), controls)
+            (Self::initial_state(&p, &inputs.wind_ned), controls)
         } else {
-            Self::trimmed_state(values, &config, &inputs.wind_ned, log)?
+            Self::trimmed_state(&p, &config, &inputs.wind_ned, log)?
         };
         let surfaces = Vector3::from_fn(|i, _| {
             config.servos[i].saturate([trim.elevator, trim.aileron, trim.rudder][i])
@@ -480,17 +519,20 @@ impl Model for F16 {
         let candidate = F16 { config, state };
         candidate.check(&state, &inputs.wind_ned)?;
         *self = candidate;
-        values.set_real(V::TrimThrottle, trim.throttle);
-        values.set_real(V::TrimElevator, trim.elevator);
-        values.set_real(V::TrimAileron, trim.aileron);
-        values.set_real(V::TrimRudder, trim.rudder);
+        let trim = TrimOutputs {
+            trim_throttle: trim.throttle,
+            trim_elevator: trim.elevator,
+            trim_aileron: trim.aileron,
+            trim_rudder: trim.rudder,
+        };
+        VARIABLES.trim.write(values, &trim);
         self.write_outputs(values, &inputs);
         Ok(())
     }
 
     fn do_step(&mut self, time: f64, step: f64, values: &mut Values) -> Result<(), String> {
         self.advance(time, step, values)?;
-        self.write_outputs(values, &Inputs::from(values));
+        self.write_outputs(values, &Commands::read(values));
         Ok(())
     }
 
@@ -503,7 +545,7 @@ impl Model for F16 {
     }
 
     fn load(&mut self, input: &mut Reader, values: &Values) -> Result<(), String> {
-        let config = Config::from(values);
+        let config = Config::from(&VARIABLES.parameters.read(values));
         let n = input.f64s(SAVED_BODY_LEN + 4)?;
         let (body, own) = n.split_at(SAVED_BODY_LEN);
         if own.iter().any(|v| !v.is_finite()) {
@@ -519,15 +561,5 @@ impl Model for F16 {
             surfaces: Vector3::new(own[0], own[1], own[2]),
         });
         Ok(())
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_rigid_body_outputs_are_declared_in_their_order() {
-        rigid_body::check_standard_outputs(V::VARIABLES, V::Vt).unwrap();
     }
 }

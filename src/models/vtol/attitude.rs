@@ -1,5 +1,5 @@
-//! The VTOL attitude and altitude controller (the paper's Fig. 8, lower layer; CONTROL.md VTOL
-//! step 2): PID loops from the pitch, roll, yaw and altitude commands to the four control
+//! The VTOL attitude and altitude controller (the paper's Fig. 8, lower layer; `docs/control.md`,
+//! VTOL): PID loops from the pitch, roll, yaw and altitude commands to the four control
 //! vanes and the rotor speed.
 //!
 //! - **Attitude**, the fixed wing's structure: each Euler-angle error (yaw wrapped to ±π)
@@ -721,8 +721,9 @@ mod defaults_match_the_default_ducted_fan {
     use super::super::attitude_fmu::{Inputs, Parameters, Variables, VARIABLES};
     use crate::fmi::Values;
     use crate::models::ductedfan::params::DuctedFanParams;
+    use std::sync::LazyLock;
 
-    const D: DuctedFanParams = DuctedFanParams::DEFAULT;
+    static D: LazyLock<DuctedFanParams> = LazyLock::new(DuctedFanParams::default);
 
     fn defaults() -> (Parameters, Inputs) {
         let start = Values::start(Variables::ALL);
