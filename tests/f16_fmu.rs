@@ -33,59 +33,6 @@ fn record(instance: &mut common::Instance, fmu: &Fmu, steps: usize, h: f64) -> V
 }
 
 #[test]
-fn the_binary_exports_the_34_fmi2_functions_and_nothing_else() {
-    use object::{Object, ObjectSymbol};
-    let fmu = Fmu::load("F16", "symbols");
-    let bytes = std::fs::read(&fmu.binary).unwrap();
-    let file = object::File::parse(&*bytes).unwrap();
-    let mut exported: Vec<String> = file
-        .dynamic_symbols()
-        .filter(|s| s.is_definition() && s.is_global())
-        .map(|s| s.name().unwrap().to_string())
-        .collect();
-    exported.sort();
-    let mut expected: Vec<&str> = vec![
-        "fmi2GetTypesPlatform",
-        "fmi2GetVersion",
-        "fmi2SetDebugLogging",
-        "fmi2Instantiate",
-        "fmi2FreeInstance",
-        "fmi2SetupExperiment",
-        "fmi2EnterInitializationMode",
-        "fmi2ExitInitializationMode",
-        "fmi2Terminate",
-        "fmi2Reset",
-        "fmi2GetReal",
-        "fmi2GetInteger",
-        "fmi2GetBoolean",
-        "fmi2GetString",
-        "fmi2SetReal",
-        "fmi2SetInteger",
-        "fmi2SetBoolean",
-        "fmi2SetString",
-        "fmi2GetFMUstate",
-        "fmi2SetFMUstate",
-        "fmi2FreeFMUstate",
-        "fmi2SerializedFMUstateSize",
-        "fmi2SerializeFMUstate",
-        "fmi2DeSerializeFMUstate",
-        "fmi2GetDirectionalDerivative",
-        "fmi2SetRealInputDerivatives",
-        "fmi2GetRealOutputDerivatives",
-        "fmi2DoStep",
-        "fmi2CancelStep",
-        "fmi2GetStatus",
-        "fmi2GetRealStatus",
-        "fmi2GetIntegerStatus",
-        "fmi2GetBooleanStatus",
-        "fmi2GetStringStatus",
-    ];
-    expected.sort();
-    assert_eq!(expected.len(), 34);
-    assert_eq!(exported, expected);
-}
-
-#[test]
 fn sixty_seconds_from_trim_with_the_trim_inputs_hold_altitude_and_speed() {
     let fmu = Fmu::load("F16", "trim60");
     let mut f16 = fmu.instantiate("f16");

@@ -1,5 +1,7 @@
 //! Our hand-written C types against `fmi-sys`, whose bindings bindgen generates from the
 //! standard's own headers: every exported function must have exactly the header's type.
+//! Built where fmi-sys is (Cargo.toml): not in the cross runs.
+#![cfg(any(all(target_os = "linux", target_arch = "x86_64"), target_os = "macos"))]
 
 use flightfmu::fmi::ffi;
 use fmi_sys::fmi2 as h;

@@ -4,17 +4,7 @@
 use flightfmu::fmi::{description, Causality, ModelInfo, Start};
 
 fn all() -> Vec<&'static ModelInfo> {
-    use flightfmu::models::*;
-    vec![
-        &f16::fmu::INFO,
-        &ductedfan::fmu::INFO,
-        &fixedwing::guidance_fmu::INFO,
-        &fixedwing::autopilot_fmu::INFO,
-        &sensors::fmu::INFO,
-        &wind::fmu::INFO,
-        &vtol::attitude_fmu::INFO,
-        &vtol::guidance_fmu::INFO,
-    ]
+    flightfmu::models::FMUS.iter().map(|fmu| fmu.info).collect()
 }
 
 #[test]

@@ -16,6 +16,7 @@ pub mod ffi;
 pub mod instance;
 pub mod log;
 pub mod model;
+pub mod platform;
 pub mod values;
 
 pub use declare::{Group, Slot};
@@ -23,4 +24,5 @@ pub use description::{Causality, ModelInfo, Start, Variability, Variable};
 pub use instance::{Instance, Mode};
 pub use log::Log;
 pub use model::Model;
+pub use platform::{Platform, PLATFORMS};
 pub use values::{Value, Values};

@@ -1,5 +1,5 @@
 //! A small FMI 2.0 importer for the tests: unpacks a `.fmu` from `dist/`, loads its binary
-//! and calls it through the C API exactly as a tool would.
+//! for the platform the test runs on and calls it through the C API exactly as a tool would.
 #![allow(dead_code)]
 
 pub mod closed_loop;
@@ -179,7 +179,10 @@ impl Fmu {
                 )
             })
             .collect();
-        let binary = dir.join(format!("binaries/linux64/{identifier}.so"));
+        // This platform's library: the same tests run natively, under Wine and under qemu.
+        let platform =
+            flightfmu::fmi::Platform::running().expect("a platform the FMUs are built for");
+        let binary = dir.join(platform.library(identifier));
         unsafe {
             let library = libloading::Library::new(&binary).unwrap();
             macro_rules! sym {
@@ -296,8 +299,9 @@ type Logger6 = unsafe extern "C" fn(
 );
 
 /// The FMU always logs with the format "%s" and the message as its one argument, so a
-/// function taking that argument as a sixth parameter receives it (x86-64 System V passes
-/// variadic and fixed integer arguments alike).
+/// function taking that argument as a sixth parameter receives it: x86-64 System V, Windows
+/// x64 and Linux AArch64 pass variadic and fixed integer arguments alike (Apple's arm64 does
+/// not, but macOS binaries are not run here).
 unsafe extern "C" fn logger(
     env: fmi2ComponentEnvironment,
     _name: fmi2String,

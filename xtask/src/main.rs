@@ -1,21 +1,26 @@
 //! The project's commands: `cargo xtask dist | demo | test | bench`.
 //!
-//! - `dist`: builds every FMU (release) and writes `dist/<ModelIdentifier>.fmu`, then the
-//!   systems of them as `dist/<System>.ssp`.
-//! - `demo`: sets up the Python environment (`.venv` with fmpy), builds `dist/`, runs the
-//!   scenarios with fmpy and writes results and figures under `out/`.
+//! - `dist`: builds every FMU (release) for every platform and writes
+//!   `dist/<ModelIdentifier>.fmu`, then the systems of them as `dist/<System>.ssp`.
+//! - `demo`: sets up the Python environment (`.venv` with fmpy), builds `dist/` (the host
+//!   platform's binaries only, to stay quick), runs the scenarios with fmpy and writes results
+//!   and figures under `out/`.
 //! - `test`: everything CI checks: Rust tests (physics, FMI layer, the built FMUs through a
-//!   Rust importer) and the Python tests (fmpy validate and simulate, libcosimpy).
+//!   Rust importer, natively and against the win64 and aarch64-linux binaries under Wine and
+//!   qemu-user) and the Python tests (fmpy validate and simulate, libcosimpy).
+//! - `cross`: only the FMU tests against the win64 and aarch64-linux binaries of `dist/`.
 //! - `bench`: the benchmarks, printing time per RK4 step and per fmi2DoStep.
 //! - `run SYSTEM.ssp [options]`: the co-simulation runner (`python -m flightfmu.runner`).
 //! - `descriptions`, `references`: rewrite the checked-in `modelDescription/<id>.xml` and
 //!   `modelDescription/<id>_ref.csv` from the build (see `reference.rs`).
 
+mod cross;
 mod documentation;
 mod package;
 mod python;
 mod reference;
 mod ssp;
+mod toolchain;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
@@ -27,6 +32,7 @@ fn main() -> ExitCode {
         Some("dist") => package::dist(&root).map(|_| ()),
         Some("demo") => demo(&root),
         Some("test") => test(&root),
+        Some("cross") => cross::test(&root),
         Some("bench") => run(Command::new(cargo())
             .current_dir(&root)
             .args(["bench", "--bench", "f16"])),
@@ -34,7 +40,7 @@ fn main() -> ExitCode {
         Some("descriptions") => reference::descriptions(&root),
         Some("references") => reference::results(&root),
         _ => {
-            eprintln!("usage: cargo xtask <dist | demo | test | bench | run SYSTEM.ssp [runner options] | descriptions | references>");
+            eprintln!("usage: cargo xtask <dist | demo | test | cross | bench | run SYSTEM.ssp [runner options] | descriptions | references>");
             return ExitCode::from(2);
         }
     };
@@ -49,7 +55,7 @@ fn main() -> ExitCode {
 
 fn demo(root: &Path) -> Result<(), String> {
     let python = python::environment(root)?;
-    let fmus = package::dist(root)?;
+    let fmus = package::dist_for(root, package::Platforms::Host)?;
     println!(
         "built {}",
         fmus.iter()
@@ -81,6 +87,7 @@ fn test(root: &Path) -> Result<(), String> {
     run(Command::new(cargo())
         .current_dir(root)
         .args(["test", "--workspace", "--release"]))?;
+    cross::test(root)?;
     run(Command::new(&python)
         .current_dir(root)
         .args(["-m", "pytest", "-q", "python/tests"]))

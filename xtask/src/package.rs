@@ -1,108 +1,156 @@
 //! `dist/<ModelIdentifier>.fmu`: the model description written from the model's own variable
-//! list, the release binary, and the documentation.
+//! list, a binary for every platform, and the documentation.
+//!
+//! The platforms (`flightfmu::fmi::PLATFORMS`): `linux64` (the host's own build), `win64`
+//! (x86_64-pc-windows-gnu, MinGW-w64, its GNU runtime linked in), `aarch64-linux` (FMI 3.0's
+//! name; FMI 2.0 names no ARM Linux) and `darwin64` (one universal binary of x86_64 and arm64,
+//! linked by zig through cargo-zigbuild). `toolchain.rs` checks that each is there first.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use flightfmu::fmi::{Causality, ModelInfo, Start, Variability};
+use flightfmu::fmi::{Causality, ModelInfo, Platform, Start, Variability, PLATFORMS};
 
-use crate::{cargo, run};
+use crate::{cargo, run, toolchain};
 
-/// One FMU: the cdylib crate that exports it, and its model.
-pub struct Fmu {
-    package: &'static str,
-    pub info: &'static ModelInfo,
-    /// HTML with a `<!-- VARIABLES -->` line where the variable table goes.
-    documentation: &'static str,
+pub use flightfmu::models::{Fmu, FMUS};
+
+/// Which platforms' binaries go into the archives.
+#[derive(Clone, Copy, PartialEq)]
+pub enum Platforms {
+    /// Every platform of `PLATFORMS`: `cargo xtask dist` and `test`.
+    All,
+    /// The host's only: `cargo xtask demo`, to stay quick.
+    Host,
 }
 
-pub const FMUS: &[Fmu] = &[
-    Fmu {
-        package: "f16-fmu",
-        info: &flightfmu::models::f16::fmu::INFO,
-        documentation: "src/models/f16/documentation.html",
-    },
-    Fmu {
-        package: "ductedfan-fmu",
-        info: &flightfmu::models::ductedfan::fmu::INFO,
-        documentation: "src/models/ductedfan/documentation.html",
-    },
-    Fmu {
-        package: "fixedwing-guidance-fmu",
-        info: &flightfmu::models::fixedwing::guidance_fmu::INFO,
-        documentation: "src/models/fixedwing/guidance.html",
-    },
-    Fmu {
-        package: "fixedwing-autopilot-fmu",
-        info: &flightfmu::models::fixedwing::autopilot_fmu::INFO,
-        documentation: "src/models/fixedwing/autopilot.html",
-    },
-    Fmu {
-        package: "sensors-fmu",
-        info: &flightfmu::models::sensors::fmu::INFO,
-        documentation: "src/models/sensors/documentation.html",
-    },
-    Fmu {
-        package: "wind-fmu",
-        info: &flightfmu::models::wind::fmu::INFO,
-        documentation: "src/models/wind/documentation.html",
-    },
-    Fmu {
-        package: "vtol-guidance-fmu",
-        info: &flightfmu::models::vtol::guidance_fmu::INFO,
-        documentation: "src/models/vtol/guidance.html",
-    },
-    Fmu {
-        package: "vtol-attitude-fmu",
-        info: &flightfmu::models::vtol::attitude_fmu::INFO,
-        documentation: "src/models/vtol/attitude.html",
-    },
-];
-
-/// Builds every FMU into `dist/`, then the systems of them (`dist/<System>.ssp`); returns
-/// the paths written.
+/// Builds every FMU for every platform into `dist/`, then the systems of them
+/// (`dist/<System>.ssp`); returns the paths written.
 pub fn dist(root: &Path) -> Result<Vec<PathBuf>, String> {
-    let mut build = Command::new(cargo());
-    build
-        .current_dir(root)
-        .args(["build", "--release", "--quiet"]);
-    for fmu in FMUS {
-        build.args(["-p", fmu.package]);
+    dist_for(root, Platforms::All)
+}
+
+/// [`dist`] with the binaries of the given platforms.
+pub fn dist_for(root: &Path, which: Platforms) -> Result<Vec<PathBuf>, String> {
+    let host = host()?;
+    let platforms: Vec<&Platform> = match which {
+        Platforms::All => PLATFORMS.iter().collect(),
+        Platforms::Host => vec![host],
+    };
+    toolchain::check_builds(root, &platforms, host)?;
+    for platform in &platforms {
+        build(root, platform, host)?;
     }
-    run(&mut build)?;
     let dist = root.join("dist");
     std::fs::create_dir_all(&dist).map_err(|e| format!("{}: {e}", dist.display()))?;
     let mut built = FMUS
         .iter()
-        .map(|fmu| package(root, fmu, &dist))
+        .map(|fmu| package(root, fmu, &platforms, host, &dist))
         .collect::<Result<Vec<_>, _>>()?;
     built.extend(crate::ssp::dist(&dist)?);
     Ok(built)
 }
 
-fn package(root: &Path, fmu: &Fmu, dist: &Path) -> Result<PathBuf, String> {
+/// The platform the xtask runs on. Its FMUs are built without `--target`, so that
+/// `cargo test --release` shares the build.
+pub fn host() -> Result<&'static Platform, String> {
+    Platform::running().ok_or_else(|| {
+        let folders: Vec<&str> = PLATFORMS.iter().map(|p| p.folder).collect();
+        format!(
+            "the FMUs are built on {}, not on {} {}",
+            folders.join(", "),
+            std::env::consts::OS,
+            std::env::consts::ARCH
+        )
+    })
+}
+
+/// cargo-zigbuild's target for one macOS library with both slices.
+pub const UNIVERSAL_MACOS: &str = "universal2-apple-darwin";
+
+/// Builds every FMU's library for `platform` (release).
+fn build(root: &Path, platform: &Platform, host: &Platform) -> Result<(), String> {
+    let mut build = Command::new(cargo());
+    build.current_dir(root);
+    if std::ptr::eq(platform, host) {
+        build.args(["build", "--release", "--quiet"]);
+    } else if platform.targets.len() > 1 {
+        build.env("PATH", toolchain::zig_path(root)?).args([
+            "zigbuild",
+            "--release",
+            "--quiet",
+            "--target",
+            UNIVERSAL_MACOS,
+        ]);
+    } else {
+        build.args([
+            "build",
+            "--release",
+            "--quiet",
+            "--target",
+            platform.targets[0],
+        ]);
+    }
+    for fmu in FMUS {
+        build.args(["-p", fmu.package]);
+    }
+    println!("building the FMUs for {}", platform.folder);
+    run(&mut build)
+}
+
+/// Where cargo writes the library of `identifier` for `platform`.
+fn built_library(root: &Path, platform: &Platform, host: &Platform, identifier: &str) -> PathBuf {
+    let profile = if std::ptr::eq(platform, host) {
+        PathBuf::from("release")
+    } else if platform.targets.len() > 1 {
+        Path::new(UNIVERSAL_MACOS).join("release")
+    } else {
+        Path::new(platform.targets[0]).join("release")
+    };
+    let prefix = if platform.extension == "dll" {
+        ""
+    } else {
+        "lib"
+    };
+    root.join("target")
+        .join(profile)
+        .join(format!("{prefix}{identifier}.{}", platform.extension))
+}
+
+fn package(
+    root: &Path,
+    fmu: &Fmu,
+    platforms: &[&Platform],
+    host: &Platform,
+    dist: &Path,
+) -> Result<PathBuf, String> {
     let id = fmu.info.identifier;
-    let library = root.join("target/release").join(format!("lib{id}.so"));
-    let binary = std::fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
     let template = std::fs::read_to_string(root.join(fmu.documentation))
         .map_err(|e| format!("{}: {e}", fmu.documentation))?;
     let documentation = crate::documentation::page(id, &template, &variables_table(fmu.info));
+    let mut entries: Vec<(String, Vec<u8>)> = vec![(
+        "modelDescription.xml".into(),
+        fmu.info.model_description_xml().into_bytes(),
+    )];
+    for platform in platforms {
+        let library = built_library(root, platform, host, id);
+        let binary = std::fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
+        entries.push((platform.library(id), binary));
+    }
+    entries.push((
+        "documentation/index.html".into(),
+        documentation.into_bytes(),
+    ));
     let path = dist.join(format!("{id}.fmu"));
     let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let options = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated);
-    let description = fmu.info.model_description_xml();
-    let entries: [(String, &[u8]); 3] = [
-        ("modelDescription.xml".into(), description.as_bytes()),
-        (format!("binaries/linux64/{id}.so"), &binary),
-        ("documentation/index.html".into(), documentation.as_bytes()),
-    ];
     for (name, bytes) in entries {
         zip.start_file(name.as_str(), options)
             .map_err(|e| e.to_string())?;
-        zip.write_all(bytes).map_err(|e| e.to_string())?;
+        zip.write_all(&bytes).map_err(|e| e.to_string())?;
     }
     zip.finish().map_err(|e| e.to_string())?;
     Ok(path)

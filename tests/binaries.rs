@@ -1,0 +1,223 @@
+//! The binaries inside every archive of `dist/`, read as files (ELF, PE, Mach-O): one library
+//! per platform, each exporting the 34 fmi2 functions and nothing else, for the right
+//! architecture; and the workspace's `fmus/*` crates, checked against the one list of FMUs.
+//! The archives are those `cargo xtask dist` writes, with every platform.
+
+mod common;
+
+use std::collections::BTreeSet;
+use std::io::Read;
+use std::path::Path;
+
+use flightfmu::fmi::{Platform, PLATFORMS};
+use flightfmu::models::FMUS;
+use object::read::macho::{FatArch, MachOFatFile32};
+use object::{Architecture, BinaryFormat, NameOrOrdinal, Object};
+
+/// FMI 2.0.4 §2.1.2: the functions of the Co-Simulation interface and the common ones.
+const FMI2_CO_SIMULATION: [&str; 34] = [
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
+];
+
+/// The entries of `dist/<identifier>.fmu` under `binaries/`, with their bytes.
+fn binaries(identifier: &str) -> Vec<(String, Vec<u8>)> {
+    let file = std::fs::File::open(common::dist_fmu(identifier)).unwrap();
+    let mut zip = zip::ZipArchive::new(file).unwrap();
+    let mut entries = Vec::new();
+    for i in 0..zip.len() {
+        let mut entry = zip.by_index(i).unwrap();
+        let name = entry.name().unwrap().to_string();
+        if name.starts_with("binaries/") && !name.ends_with('/') {
+            let mut bytes = Vec::new();
+            entry.read_to_end(&mut bytes).unwrap();
+            entries.push((name, bytes));
+        }
+    }
+    entries
+}
+
+fn architecture(target: &str) -> Architecture {
+    match target.split('-').next().unwrap() {
+        "x86_64" => Architecture::X86_64,
+        "aarch64" => Architecture::Aarch64,
+        other => panic!("no architecture for {other}"),
+    }
+}
+
+fn format(platform: &Platform) -> BinaryFormat {
+    match platform.extension {
+        "so" => BinaryFormat::Elf,
+        "dll" => BinaryFormat::Pe,
+        "dylib" => BinaryFormat::MachO,
+        other => panic!("no format for .{other}"),
+    }
+}
+
+/// The names a library exports, as C sees them (Mach-O prefixes an underscore).
+fn exports(file: &object::File) -> BTreeSet<String> {
+    file.exports()
+        .unwrap()
+        .map(|e| {
+            let e = e.unwrap();
+            let name = match e.name() {
+                NameOrOrdinal::Name(name) => String::from_utf8(name.to_vec()).unwrap(),
+                NameOrOrdinal::Ordinal(ordinal) => format!("(ordinal {ordinal})"),
+            };
+            match file.format() {
+                BinaryFormat::MachO => name.strip_prefix('_').unwrap_or(&name).to_string(),
+                _ => name,
+            }
+        })
+        .collect()
+}
+
+/// Each library of `bytes` (the slices of a universal binary, or the one file), parsed.
+fn slices(bytes: &[u8]) -> Vec<object::File<'_>> {
+    match object::FileKind::parse(bytes).unwrap() {
+        object::FileKind::MachOFat32 => MachOFatFile32::parse(bytes)
+            .unwrap()
+            .arches()
+            .iter()
+            .map(|arch| object::File::parse(arch.data(bytes).unwrap()).unwrap())
+            .collect(),
+        _ => vec![object::File::parse(bytes).unwrap()],
+    }
+}
+
+#[test]
+fn every_archive_carries_one_library_for_each_platform() {
+    for fmu in FMUS {
+        let id = fmu.info.identifier;
+        let found: BTreeSet<String> = binaries(id).into_iter().map(|(name, _)| name).collect();
+        let expected: BTreeSet<String> = PLATFORMS.iter().map(|p| p.library(id)).collect();
+        assert_eq!(found, expected, "{id}.fmu: run `cargo xtask dist`");
+    }
+}
+
+#[test]
+fn every_library_exports_the_34_fmi2_functions_and_nothing_else_for_its_architecture() {
+    let expected: BTreeSet<String> = FMI2_CO_SIMULATION.iter().map(|s| s.to_string()).collect();
+    for fmu in FMUS {
+        let id = fmu.info.identifier;
+        let archive = binaries(id);
+        for platform in PLATFORMS {
+            let name = platform.library(id);
+            let (_, bytes) = archive
+                .iter()
+                .find(|(n, _)| *n == name)
+                .unwrap_or_else(|| panic!("{id}.fmu has no {name}"));
+            let files = slices(bytes);
+            let architectures: Vec<Architecture> = files.iter().map(|f| f.architecture()).collect();
+            let wanted: Vec<Architecture> =
+                platform.targets.iter().map(|t| architecture(t)).collect();
+            assert_eq!(architectures, wanted, "{id}.fmu: {name}");
+            for file in &files {
+                assert_eq!(file.format(), format(platform), "{id}.fmu: {name}");
+                assert_eq!(
+                    exports(file),
+                    expected,
+                    "{id}.fmu: {name} ({:?})",
+                    file.architecture()
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn the_windows_libraries_need_no_dll_beyond_windows_own() {
+    let windows_own = |dll: &str| {
+        let dll = dll.to_ascii_lowercase();
+        ["kernel32.dll", "msvcrt.dll", "ntdll.dll"].contains(&dll.as_str())
+            || dll.starts_with("api-ms-win-")
+    };
+    let win64 = PLATFORMS.iter().find(|p| p.folder == "win64").unwrap();
+    for fmu in FMUS {
+        let id = fmu.info.identifier;
+        let name = win64.library(id);
+        let (_, bytes) = binaries(id).into_iter().find(|(n, _)| *n == name).unwrap();
+        let file = object::File::parse(&*bytes).unwrap();
+        let dlls: BTreeSet<String> = file
+            .imports()
+            .unwrap()
+            .map(|i| String::from_utf8(i.unwrap().library().to_vec()).unwrap())
+            .collect();
+        assert!(
+            dlls.iter().all(|d| windows_own(d)),
+            "{id}.fmu: {name} imports {dlls:?}"
+        );
+        assert!(
+            dlls.iter().any(|d| d.eq_ignore_ascii_case("kernel32.dll")),
+            "{dlls:?}"
+        );
+    }
+}
+
+/// `name = "..."` in the `[section]` of a Cargo.toml.
+fn manifest_name(manifest: &str, section: &str) -> Option<String> {
+    let body = manifest.split(&format!("[{section}]\n")).nth(1)?;
+    let body = body.split("\n[").next()?;
+    let line = body.lines().find(|l| l.trim_start().starts_with("name"))?;
+    Some(line.split('"').nth(1)?.to_string())
+}
+
+#[test]
+fn the_workspace_builds_one_cdylib_for_each_listed_fmu_named_after_its_model() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let workspace = std::fs::read_to_string(root.join("Cargo.toml")).unwrap();
+    assert!(
+        workspace.contains("\"fmus/*\""),
+        "the workspace takes every crate in fmus/"
+    );
+    let mut crates: Vec<(String, String)> = std::fs::read_dir(root.join("fmus"))
+        .unwrap()
+        .map(|entry| {
+            let manifest =
+                std::fs::read_to_string(entry.unwrap().path().join("Cargo.toml")).unwrap();
+            (
+                manifest_name(&manifest, "package").unwrap(),
+                manifest_name(&manifest, "lib").unwrap(),
+            )
+        })
+        .collect();
+    crates.sort();
+    let mut listed: Vec<(String, String)> = FMUS
+        .iter()
+        .map(|f| (f.package.to_string(), f.info.identifier.to_string()))
+        .collect();
+    listed.sort();
+    assert_eq!(crates, listed, "fmus/* against flightfmu::models::FMUS");
+}
