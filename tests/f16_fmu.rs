@@ -458,3 +458,32 @@ fn a_trim_that_cannot_converge_is_an_error_with_its_residual_and_can_be_correcte
     assert_eq!(f16.exit_init(), fmi2OK, "{}", f16.last_message());
     f16.step(0.01);
 }
+
+#[test]
+fn a_trim_just_past_the_data_trims_with_a_warning_that_says_where() {
+    // Stevens & Lewis Table 3.6-2's slowest level flight (docs/data.md): 130 ft/s needs alpha
+    // 45.6°, past the tables' 45°, where they extrapolate linearly as the book's do
+    let fmu = Fmu::load("F16", "pastdata");
+    let mut f16 = fmu.instantiate("f16");
+    f16.initialize(&[("vt_0", 130.0 * 0.3048), ("xcg", 0.35)], &[]);
+    let messages = f16.messages();
+    let warning = messages
+        .iter()
+        .find(|m| m.contains("outside the data"))
+        .unwrap_or_else(|| panic!("no warning: {messages:?}"));
+    assert!(
+        warning.contains("logStatusWarning") && warning.contains("alpha 45.59°"),
+        "{warning}"
+    );
+    // the book's throttle, alpha and elevator, to their printed digits
+    assert!((f16.get("trim_throttle") - 0.816).abs() <= 0.0005);
+    assert!((f16.get("alpha").to_degrees() - 45.6).abs() <= 0.05);
+    assert!((f16.get("trim_elevator").to_degrees() - 20.1).abs() <= 0.05);
+    // and it flies from there: a second of steady flight at the trim
+    fly_trimmed(&f16);
+    for _ in 0..100 {
+        f16.step(0.01);
+    }
+    assert!((f16.get("vt") - 130.0 * 0.3048).abs() < 1e-3, "{}", f16.get("vt"));
+    assert!(f16.get("h").abs() < 1e-3, "{}", f16.get("h"));
+}

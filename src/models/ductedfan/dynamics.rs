@@ -269,10 +269,10 @@ pub(crate) mod tests {
     use nalgebra::UnitQuaternion;
     use std::sync::LazyLock;
 
-    pub static P: LazyLock<DuctedFanParams> = LazyLock::new(DuctedFanParams::default);
+    pub static PARAMS: LazyLock<DuctedFanParams> = LazyLock::new(DuctedFanParams::default);
 
     pub fn plant() -> Plant {
-        Plant::new(*P, Ground::default())
+        Plant::new(*PARAMS, Ground::default())
     }
 
     pub fn plant_in_the_air() -> Plant {
@@ -282,7 +282,7 @@ pub(crate) mod tests {
     }
 
     pub fn hover_speed() -> f64 {
-        (P.mass * P.gravity / P.thrust_coefficient).sqrt()
+        (PARAMS.mass * PARAMS.gravity / PARAMS.thrust_coefficient).sqrt()
     }
 
     /// Level, at rest, 10 m up, rotor at `rotor_speed`.
@@ -338,13 +338,13 @@ pub(crate) mod tests {
         assert!(d.body.vel_body.amax() < 1e-12, "{}", d.body.vel_body);
         assert_eq!(d.body.omega, Vector3::zeros());
         assert_eq!(d.rotor_speed, 0.0);
-        assert!((e.thrust - P.mass * P.gravity).abs() < 1e-10);
+        assert!((e.thrust - PARAMS.mass * PARAMS.gravity).abs() < 1e-10);
         assert!(
             (e.duct_velocity - 18.0).abs() < 0.1,
             "v_ad {}",
             e.duct_velocity
         );
-        assert!((e.specific_force.z + P.gravity).abs() < 1e-12);
+        assert!((e.specific_force.z + PARAMS.gravity).abs() < 1e-12);
         assert_eq!(e.ground_force, 0.0);
     }
 
@@ -353,7 +353,7 @@ pub(crate) mod tests {
     fn vane_loads_are_the_readme_equations() {
         let vanes = Vector4::new(0.1, -0.2, 0.05, 0.3);
         let v_ad = 17.0;
-        let p = *P;
+        let p = *PARAMS;
         let q_s = 0.5 * p.air_density * p.vane_area * v_ad * v_ad;
         let fl: Vec<f64> = vanes.iter().map(|d| q_s * p.vane_lift_slope * d).collect();
         let fd: Vec<f64> = vanes
@@ -392,7 +392,7 @@ pub(crate) mod tests {
             (0.0, 1.0, -1.0, 0.0, -1.0), // vane 4 at -x: lift right: roll left
         ];
         for (i, (fx, fy, l, m, n)) in expected.iter().enumerate() {
-            let load = vane_load(&vanes_one(i, d), v_ad, &P);
+            let load = vane_load(&vanes_one(i, d), v_ad, &PARAMS);
             let sign = |v: f64| if v.abs() < 1e-12 { 0.0 } else { v.signum() };
             assert_eq!(sign(load.force.x), *fx, "vane {} Fx", i + 1);
             assert_eq!(sign(load.force.y), *fy, "vane {} Fy", i + 1);
@@ -406,7 +406,7 @@ pub(crate) mod tests {
             assert_eq!(sign(lift_roll), *l, "vane {} L", i + 1);
             assert_eq!(sign(lift_pitch), *m, "vane {} M", i + 1);
             // a negative deflection reverses the lift, never the drag
-            let negative = vane_load(&vanes_one(i, -d), v_ad, &P);
+            let negative = vane_load(&vanes_one(i, -d), v_ad, &PARAMS);
             assert!((negative.force.x + load.force.x).abs() < 1e-14);
             assert!((negative.force.y + load.force.y).abs() < 1e-14);
             assert_eq!(negative.force.z, load.force.z);
@@ -415,9 +415,13 @@ pub(crate) mod tests {
 
     /// The moment of vane `i`'s drag alone.
     fn drag_moment(i: usize, delta: f64, v_ad: f64) -> Vector3<f64> {
-        let drag = P.vane_force_factor() * v_ad * v_ad * P.vane_drag_slope * delta.abs();
+        let drag = PARAMS.vane_force_factor() * v_ad * v_ad * PARAMS.vane_drag_slope * delta.abs();
         let (position, _) = VANE_LAYOUT[i];
-        let point = Vector3::new(position[0] * P.vane_arm, position[1] * P.vane_arm, P.vane_z);
+        let point = Vector3::new(
+            position[0] * PARAMS.vane_arm,
+            position[1] * PARAMS.vane_arm,
+            PARAMS.vane_z,
+        );
         point.cross(&Vector3::new(0.0, 0.0, drag))
     }
 
@@ -433,13 +437,13 @@ pub(crate) mod tests {
         println!(
             "10 deg elevator: pitch acceleration {:.3} rad/s^2, moment {:.4} N m",
             acc.y,
-            acc.y * P.inertia_y
+            acc.y * PARAMS.inertia_y
         );
         assert!(acc.y < 0.0);
         assert!(
-            (acc.y * P.inertia_y + 0.244).abs() < 0.005,
+            (acc.y * PARAMS.inertia_y + 0.244).abs() < 0.005,
             "{}",
-            acc.y * P.inertia_y
+            acc.y * PARAMS.inertia_y
         );
         assert!((acc.y + 7.9).abs() < 0.15, "{}", acc.y);
         // no roll, no yaw: the pair's drags balance
@@ -460,9 +464,9 @@ pub(crate) mod tests {
         assert!(acc.z < 0.0);
         // four vanes: 0.237 N m, 12.8 rad/s²
         assert!(
-            (acc.z * P.inertia_z + 0.237).abs() < 0.005,
+            (acc.z * PARAMS.inertia_z + 0.237).abs() < 0.005,
             "{}",
-            acc.z * P.inertia_z
+            acc.z * PARAMS.inertia_z
         );
         assert!(acc.x.abs() < 1e-12 && acc.y.abs() < 1e-12, "{acc}");
     }
@@ -470,29 +474,29 @@ pub(crate) mod tests {
     #[test]
     fn rotor_gyroscopics_couple_pitch_rate_into_roll_and_roll_rate_into_pitch() {
         let omega_th = hover_speed();
-        let h = P.rotor_inertia * omega_th;
+        let h = PARAMS.rotor_inertia * omega_th;
         assert!((h - 0.124).abs() < 0.001);
         // pitching up at 0.5 rad/s: L = −h Q = −0.062 N m (a quarter of 10° of vane)
         let mut x = hovering(omega_th);
         x.body.omega = Vector3::new(0.0, 0.5, 0.0);
         let acc = evaluate(&x, &holding(&x), &plant()).derivative.body.omega;
         assert!(
-            (acc.x * P.inertia_x + h * 0.5).abs() < 1e-12,
+            (acc.x * PARAMS.inertia_x + h * 0.5).abs() < 1e-12,
             "{}",
-            acc.x * P.inertia_x
+            acc.x * PARAMS.inertia_x
         );
-        assert!((acc.x * P.inertia_x + 0.062).abs() < 0.001);
+        assert!((acc.x * PARAMS.inertia_x + 0.062).abs() < 0.001);
         assert!(acc.y.abs() < 1e-12 && acc.z.abs() < 1e-12);
         // rolling right: M = +h P
         x.body.omega = Vector3::new(0.5, 0.0, 0.0);
         let acc = evaluate(&x, &holding(&x), &plant()).derivative.body.omega;
-        assert!((acc.y * P.inertia_y - h * 0.5).abs() < 1e-12);
+        assert!((acc.y * PARAMS.inertia_y - h * 0.5).abs() < 1e-12);
         assert!(acc.x.abs() < 1e-12 && acc.z.abs() < 1e-12);
         // the sign is the precession of a rotor spinning about +z: M = ω × H_rotor reversed
-        let rotor = rotor_momentum(omega_th, &P);
+        let rotor = rotor_momentum(omega_th, &PARAMS);
         assert_eq!(rotor, Vector3::new(0.0, 0.0, h));
         let couple = -x.body.omega.cross(&rotor);
-        let inertia = Vector3::new(P.inertia_x, P.inertia_y, P.inertia_z);
+        let inertia = Vector3::new(PARAMS.inertia_x, PARAMS.inertia_y, PARAMS.inertia_z);
         assert!((acc.component_mul(&inertia) - couple).amax() < 1e-15);
     }
 
@@ -503,10 +507,13 @@ pub(crate) mod tests {
         let mut u = holding(&x);
         u.rotor_speed = 1100.0;
         let d = evaluate(&x, &u, &plant()).derivative;
-        let rotor_acceleration = 200.0 / P.motor_time_constant;
+        let rotor_acceleration = 200.0 / PARAMS.motor_time_constant;
         assert!((d.rotor_speed - rotor_acceleration).abs() < 1e-9);
         // the rotor spins about +z: speeding it up pushes the body to −z (yaw left)
-        assert!((d.body.omega.z + P.rotor_inertia * rotor_acceleration / P.inertia_z).abs() < 1e-9);
+        assert!(
+            (d.body.omega.z + PARAMS.rotor_inertia * rotor_acceleration / PARAMS.inertia_z).abs()
+                < 1e-9
+        );
     }
 
     #[test]
@@ -526,11 +533,11 @@ pub(crate) mod tests {
         }
         assert!((a.derivative.body.omega - b.derivative.body.omega).amax() < 1e-15);
         // the momentum drag's moment dominates the body drag's (which acts below the c.g.)
-        let m = momentum_drag(&a.v_air, a.duct_velocity, &P).moment.y;
-        let mass_flow = P.air_density * P.duct_area * a.duct_velocity;
+        let m = momentum_drag(&a.v_air, a.duct_velocity, &PARAMS).moment.y;
+        let mass_flow = PARAMS.air_density * PARAMS.duct_area * a.duct_velocity;
         assert!((mass_flow - 1.36).abs() < 0.01, "mdot {mass_flow}");
-        assert!((m - mass_flow * 2.0 * -P.inlet_z).abs() < 1e-12);
-        assert!(body_drag(&a.v_air, &P).moment.y.abs() < 0.1 * m);
+        assert!((m - mass_flow * 2.0 * -PARAMS.inlet_z).abs() < 1e-12);
+        assert!(body_drag(&a.v_air, &PARAMS).moment.y.abs() < 0.1 * m);
         // a relative wind from the right rolls left, away from it
         let mut right = hovering(hover_speed());
         right.body.vel_body = Vector3::new(0.0, 2.0, 0.0);
@@ -547,12 +554,18 @@ pub(crate) mod tests {
     #[test]
     fn body_drag_grows_with_the_airspeed_to_the_power_1_3_and_opposes_it() {
         let v = Vector3::new(3.0, -2.0, 1.0);
-        let d = body_drag(&v, &P).force;
-        let rho = P.air_density;
-        assert!((d.x + rho * P.drag_coefficient_x * P.drag_area_x * 3f64.powf(1.3)).abs() < 1e-12);
-        assert!((d.y - rho * P.drag_coefficient_y * P.drag_area_y * 2f64.powf(1.3)).abs() < 1e-12);
-        assert!((d.z + rho * P.drag_coefficient_z * P.drag_area_z).abs() < 1e-12);
-        assert_eq!(body_drag(&Vector3::zeros(), &P), Load::ZERO);
+        let d = body_drag(&v, &PARAMS).force;
+        let rho = PARAMS.air_density;
+        assert!(
+            (d.x + rho * PARAMS.drag_coefficient_x * PARAMS.drag_area_x * 3f64.powf(1.3)).abs()
+                < 1e-12
+        );
+        assert!(
+            (d.y - rho * PARAMS.drag_coefficient_y * PARAMS.drag_area_y * 2f64.powf(1.3)).abs()
+                < 1e-12
+        );
+        assert!((d.z + rho * PARAMS.drag_coefficient_z * PARAMS.drag_area_z).abs() < 1e-12);
+        assert_eq!(body_drag(&Vector3::zeros(), &PARAMS), Load::ZERO);
     }
 
     #[test]
@@ -629,15 +642,20 @@ pub(crate) mod tests {
     fn a_held_five_degree_tilt_reaches_the_predicted_terminal_speed() {
         let tilt = 5f64.to_radians();
         // prediction of the parameter set: m g tan θ = ṁ V + ρ c_dx S_x V^1.3
-        let mass_flow = P.air_density * P.duct_area * P.duct_velocity_gain() * hover_speed();
-        let weight_share = P.mass * P.gravity * tilt.tan();
+        let mass_flow =
+            PARAMS.air_density * PARAMS.duct_area * PARAMS.duct_velocity_gain() * hover_speed();
+        let weight_share = PARAMS.mass * PARAMS.gravity * tilt.tan();
         let mut v = 1.0;
         for _ in 0..50 {
             let f = mass_flow * v
-                + P.air_density * P.drag_coefficient_x * P.drag_area_x * v.powf(1.3)
+                + PARAMS.air_density * PARAMS.drag_coefficient_x * PARAMS.drag_area_x * v.powf(1.3)
                 - weight_share;
             let df = mass_flow
-                + 1.3 * P.air_density * P.drag_coefficient_x * P.drag_area_x * v.powf(0.3);
+                + 1.3
+                    * PARAMS.air_density
+                    * PARAMS.drag_coefficient_x
+                    * PARAMS.drag_area_x
+                    * v.powf(0.3);
             v -= f / df;
         }
         assert!((v - 1.41).abs() < 0.02, "prediction {v}");
@@ -652,7 +670,7 @@ pub(crate) mod tests {
         assert!((terminal.x.abs() - v).abs() < 0.03 * v, "{terminal}");
         assert!(terminal.y.abs() < 1e-9);
         // time constant about m / ṁ = 1.84 s: 63 % of the speed after one
-        let tau = P.mass / mass_flow;
+        let tau = PARAMS.mass / mass_flow;
         assert!((tau - 1.84).abs() < 0.02);
         let at_tau = nose_up[(tau / 0.005).round() as usize - 1].x.abs();
         assert!(at_tau > 0.55 * v && at_tau < 0.7 * v, "{at_tau} at {tau} s");
@@ -672,7 +690,7 @@ pub(crate) mod tests {
     fn the_vehicle_falls_at_one_g_with_the_rotor_stopped() {
         let x = hovering(0.0);
         let e = evaluate(&x, &holding(&x), &plant());
-        assert!((e.derivative.body.vel_body.z - P.gravity).abs() < 1e-15);
+        assert!((e.derivative.body.vel_body.z - PARAMS.gravity).abs() < 1e-15);
         assert_eq!(e.specific_force, Vector3::zeros());
     }
 

@@ -8,8 +8,8 @@ use super::params::{DuctedFanParams, Ground};
 use crate::fmi::blob::{Reader, Writer};
 use crate::fmi::{Log, Model, Values};
 
-static D: LazyLock<DuctedFanParams> = LazyLock::new(DuctedFanParams::default);
-static G: LazyLock<Ground> = LazyLock::new(Ground::default);
+static PARAMS: LazyLock<DuctedFanParams> = LazyLock::new(DuctedFanParams::default);
+static GROUND: LazyLock<Ground> = LazyLock::new(Ground::default);
 
 fn vr(name: &str) -> u32 {
     INFO.variable(name)
@@ -70,11 +70,11 @@ fn the_default_start_rests_on_the_ground_with_the_rotor_stopped() {
     let mut values = values_with(&[], &[]);
     let mut model = initialized(&mut values);
     let h0 = get(&values, "h");
-    let g = *G;
-    let compression = D.mass * D.gravity / (4.0 * g.ground_stiffness);
+    let g = *GROUND;
+    let compression = PARAMS.mass * PARAMS.gravity / (4.0 * g.ground_stiffness);
     assert!((h0 - (g.leg_depth - compression)).abs() < 1e-12, "{h0}");
-    assert!((get(&values, "ground_force") - D.mass * D.gravity).abs() < 1e-9);
-    assert!((get(&values, "az") + D.gravity).abs() < 1e-9);
+    assert!((get(&values, "ground_force") - PARAMS.mass * PARAMS.gravity).abs() < 1e-9);
+    assert!((get(&values, "az") + PARAMS.gravity).abs() < 1e-9);
     assert!((get(&values, "trim_rotor_speed") - 1032.0).abs() < 1.0);
     let mut t = 0.0;
     fly(&mut model, &mut values, &mut t, 10.0, |_| {});
@@ -104,7 +104,7 @@ fn on_the_ground(rotor: f64) -> (DuctedFan, Values) {
 fn resting_on_the_ground_below_hover_speed_stays_put_without_sinking_or_drifting() {
     let (mut model, mut values) = on_the_ground(900.0);
     let h0 = get(&values, "h");
-    assert!(h0 < 12.0 + G.leg_depth && h0 > 12.0 + G.leg_depth - 0.01);
+    assert!(h0 < 12.0 + GROUND.leg_depth && h0 > 12.0 + GROUND.leg_depth - 0.01);
     let mut t = 0.0;
     let mut lowest = h0;
     fly(&mut model, &mut values, &mut t, 20.0, |v| {
@@ -132,7 +132,7 @@ fn a_disturbed_vehicle_on_the_ground_settles_back_level_on_its_legs() {
     // dropped from 5 cm with a tilt and a sideways push
     let mut values = values_with(
         &[
-            ("h_0", G.leg_depth + 0.05),
+            ("h_0", GROUND.leg_depth + 0.05),
             ("theta_0", 0.05),
             ("phi_0", -0.03),
             ("u_0", 0.3),
@@ -146,7 +146,7 @@ fn a_disturbed_vehicle_on_the_ground_settles_back_level_on_its_legs() {
     fly(&mut model, &mut values, &mut t, 5.0, |v| {
         lowest = lowest.min(get(v, "h"))
     });
-    let rest = G.leg_depth - D.mass * D.gravity / (4.0 * G.ground_stiffness);
+    let rest = GROUND.leg_depth - PARAMS.mass * PARAMS.gravity / (4.0 * GROUND.ground_stiffness);
     assert!(
         (get(&values, "h") - rest).abs() < 1e-4,
         "{}",
@@ -203,7 +203,7 @@ fn a_controlled_descent_lands_softly_and_comes_to_rest() {
     let mut values = values_with(
         &[
             ("ground_height", ground),
-            ("h_0", ground + G.leg_depth + 2.0),
+            ("h_0", ground + GROUND.leg_depth + 2.0),
         ],
         &[],
     );
@@ -231,9 +231,10 @@ fn a_controlled_descent_lands_softly_and_comes_to_rest() {
         };
         set(v, "rotor_speed_cmd", command);
     });
-    let weight = D.mass * D.gravity;
-    let rest = ground + G.leg_depth
-        - (weight - D.thrust_coefficient * (0.5 * hover).powi(2)) / (4.0 * G.ground_stiffness);
+    let weight = PARAMS.mass * PARAMS.gravity;
+    let rest = ground + GROUND.leg_depth
+        - (weight - PARAMS.thrust_coefficient * (0.5 * hover).powi(2))
+            / (4.0 * GROUND.ground_stiffness);
     println!("landing: touchdown at {touchdown_speed:.3} m/s, peak leg load {:.2} weight, rest h {:.5} m (expected {rest:.5})", peak_force / weight, get(&values, "h"));
     assert!(touched);
     assert!((touchdown_speed + 0.5).abs() < 0.05, "{touchdown_speed}");

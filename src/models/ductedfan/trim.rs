@@ -135,7 +135,7 @@ pub fn hover(req: &HoverRequest, plant: &Plant) -> Result<Hover, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::models::ductedfan::dynamics::tests::{plant, P};
+    use crate::models::ductedfan::dynamics::tests::{plant, PARAMS};
 
     fn request(altitude: f64) -> HoverRequest {
         HoverRequest {
@@ -155,7 +155,11 @@ mod tests {
             h.rotor_speed, h.residual
         );
         assert!((h.rotor_speed - 1032.0).abs() < 1.0, "{}", h.rotor_speed);
-        assert!((h.rotor_speed - (P.mass * P.gravity / P.thrust_coefficient).sqrt()).abs() < 1e-9);
+        assert!(
+            (h.rotor_speed - (PARAMS.mass * PARAMS.gravity / PARAMS.thrust_coefficient).sqrt())
+                .abs()
+                < 1e-9
+        );
         assert!(!h.on_ground);
         assert!(h.residual < 1e-12, "{}", h.residual);
         assert_eq!(h.state.body.pos_ned, Vector3::new(12.0, -4.0, -10.0));
@@ -164,7 +168,7 @@ mod tests {
 
     #[test]
     fn vane_drag_and_a_downdraft_need_more_rotor_speed() {
-        let clean = hover_rotor_speed(&Vector4::zeros(), &Vector3::zeros(), &P).unwrap();
+        let clean = hover_rotor_speed(&Vector4::zeros(), &Vector3::zeros(), &PARAMS).unwrap();
         let d = 10f64.to_radians();
         // symmetric deflections: their lifts cancel, their drags add
         let vanes = Vector4::new(d, d, -d, -d);
@@ -172,15 +176,16 @@ mod tests {
         req.vanes = vanes;
         let deflected = hover(&req, &plant()).unwrap();
         assert!(deflected.rotor_speed > clean);
-        let k_v = P.duct_velocity_gain();
+        let k_v = PARAMS.duct_velocity_gain();
         let drag = 4.0
-            * P.vane_force_factor()
-            * P.vane_drag_slope
+            * PARAMS.vane_force_factor()
+            * PARAMS.vane_drag_slope
             * d
             * (k_v * deflected.rotor_speed).powi(2);
-        let thrust = P.thrust_coefficient * deflected.rotor_speed.powi(2);
-        assert!((thrust - drag - P.mass * P.gravity).abs() < 1e-9);
-        let down = hover_rotor_speed(&Vector4::zeros(), &Vector3::new(0.0, 0.0, 2.0), &P).unwrap();
+        let thrust = PARAMS.thrust_coefficient * deflected.rotor_speed.powi(2);
+        assert!((thrust - drag - PARAMS.mass * PARAMS.gravity).abs() < 1e-9);
+        let down =
+            hover_rotor_speed(&Vector4::zeros(), &Vector3::new(0.0, 0.0, 2.0), &PARAMS).unwrap();
         assert!(down > clean);
     }
 
@@ -200,7 +205,7 @@ mod tests {
         let h = hover(&req, &plant()).unwrap();
         assert!(h.on_ground);
         assert_eq!(h.state.rotor_speed, 600.0);
-        let expected = (P.mass * P.gravity - P.thrust_coefficient * 600.0 * 600.0)
+        let expected = (PARAMS.mass * PARAMS.gravity - PARAMS.thrust_coefficient * 600.0 * 600.0)
             / (4.0 * g.ground_stiffness);
         assert!((h.leg_compression - expected).abs() < 1e-15);
         assert!(
@@ -225,7 +230,7 @@ mod tests {
 
     #[test]
     fn vanes_dragging_more_than_the_rotor_pushes_cannot_hover() {
-        let mut p = *P;
+        let mut p = *PARAMS;
         p.vane_drag_slope = 1e3;
         let e = hover_rotor_speed(&Vector4::repeat(0.4), &Vector3::zeros(), &p).unwrap_err();
         assert!(e.contains("cannot hover"), "{e}");

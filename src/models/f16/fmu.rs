@@ -433,6 +433,9 @@ impl F16 {
             request.vt, request.altitude, request.gamma / DEG, t.alpha / DEG, t.beta / DEG, t.controls.throttle,
             t.controls.elevator / DEG, t.controls.aileron / DEG, t.controls.rudder / DEG, t.residual, t.iterations
         ));
+        for outside in &t.outside_data {
+            log.message(Severity::Warning, &format!("{name} trim: {outside}"));
+        }
         if !(0.0..=1.0).contains(&t.controls.throttle) {
             log.message(Severity::Warning, &format!("the trim needs throttle {:.4}, outside 0..1: throttle_cmd is saturated, so the aircraft cannot hold this trim", t.controls.throttle));
         }

@@ -18,7 +18,7 @@
 
 use std::fmt;
 
-use nalgebra::Vector3;
+use nalgebra::{Const, DimMin, SMatrix, SVector, Vector3};
 
 use super::dynamics::{evaluate, Airframe, Controls, State};
 use super::engine::tgear;
@@ -48,7 +48,7 @@ pub struct TrimRequest {
 }
 
 /// A trimmed flight condition.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Trim {
     /// The state, with the air-relative velocity in `vel_body` (no wind) and
     /// `pos_ned = (0, 0, -altitude)`.
@@ -63,6 +63,9 @@ pub struct Trim {
     pub residual: f64,
     /// Newton iterations taken.
     pub iterations: usize,
+    /// What the trim needs outside the aerodynamic data, where the tables extrapolate linearly
+    /// (as the book's do): a trim to warn about, not to refuse.
+    pub outside_data: Vec<String>,
 }
 
 /// No trim found: the flight condition may be out of the aircraft's reach (too slow to fly,
@@ -104,7 +107,7 @@ pub fn trim(req: &TrimRequest, af: &Airframe) -> Result<Trim, TrimError> {
         match attempt {
             Ok(t) => return Ok(t),
             Err(e) => {
-                if best.as_ref().is_none_or(|b| tells_more(&e, b)) {
+                if best.as_ref().is_none_or(|b| explains_better(&e, b)) {
                     best = Some(e);
                 }
             }
@@ -122,7 +125,7 @@ pub fn trim(req: &TrimRequest, af: &Airframe) -> Result<Trim, TrimError> {
 
 /// Which failure to report: a root out of bounds says more than a failed search; between
 /// failed searches, the one that got closer.
-fn tells_more(e: &TrimError, than: &TrimError) -> bool {
+fn explains_better(e: &TrimError, than: &TrimError) -> bool {
     let at_root = |t: &TrimError| t.residual < ACCEPTED_RESIDUAL;
     match (at_root(e), at_root(than)) {
         (true, false) => true,
@@ -150,7 +153,7 @@ fn solve_from(
     }
 }
 
-/// The trim at a root of the equations, unless the root lies outside the data.
+/// The trim at a root of the equations, unless the aircraft cannot fly it.
 fn accept(
     req: &TrimRequest,
     af: &Airframe,
@@ -158,7 +161,7 @@ fn accept(
     iterations: usize,
 ) -> Result<Trim, TrimError> {
     let residual = max_abs(&residuals(req, af, x));
-    if let Some(message) = implausible(x) {
+    if let Some(message) = beyond_the_surfaces(x) {
         return Err(TrimError { residual, message });
     }
     if residual >= ACCEPTED_RESIDUAL {
@@ -177,28 +180,46 @@ fn accept(
         theta: condition.theta,
         residual,
         iterations,
+        outside_data: outside_the_data(x),
     })
 }
 
-/// Why a root of the trim equations is no trim, if it is not: the tables extrapolate, so
-/// roots exist far outside the data (at 30 m/s: alpha 45°, elevator 257°). Alpha and beta must
-/// lie within the tables, the surfaces within their usual deflection limits. The throttle is
-/// not bounded (the book's pull-up needs 1.023).
-fn implausible(x: &Unknowns) -> Option<String> {
-    let [_, elevator, aileron, rudder, alpha, beta] = x.map(f64::to_degrees);
-    let checks = [
+/// Why a root of the trim equations is no trim of this aircraft, if it is not: it needs a
+/// surface deflected beyond its usual limit. The tables extrapolate, so roots exist far
+/// outside the data (at 30 m/s: alpha 45°, elevator 257°). The throttle is not bounded (the
+/// book's pull-up needs 1.023).
+fn beyond_the_surfaces(x: &Unknowns) -> Option<String> {
+    let [_, elevator, aileron, rudder, _, _] = x.map(f64::to_degrees);
+    let limits = [
+        ("elevator", elevator, 25.0),
+        ("aileron", aileron, 21.5),
+        ("rudder", rudder, 30.0),
+    ];
+    limits
+        .iter()
+        .find(|(_, value, limit)| value.abs() > *limit)
+        .map(|(name, value, limit)| {
+            format!("it needs {name} {value:.1}°, beyond its limit ±{limit}°")
+        })
+}
+
+/// Where a trim lies outside the aerodynamic tables (alpha −10..45°, beta ±30°, elevator ±24°,
+/// the axes of `data.rs`): the model extrapolates linearly there, as the book's does, so the
+/// trim is defined but its numbers are only as good as the extrapolation.
+fn outside_the_data(x: &Unknowns) -> Vec<String> {
+    let [_, elevator, _, _, alpha, beta] = x.map(f64::to_degrees);
+    let ranges = [
         ("alpha", alpha, -10.0, 45.0),
         ("beta", beta, -30.0, 30.0),
-        ("elevator", elevator, -25.0, 25.0),
-        ("aileron", aileron, -21.5, 21.5),
-        ("rudder", rudder, -30.0, 30.0),
+        ("elevator", elevator, -24.0, 24.0),
     ];
-    checks
+    ranges
         .iter()
-        .find(|(_, value, low, high)| !(low..=high).contains(&value))
+        .filter(|(_, value, low, high)| !(low..=high).contains(&value))
         .map(|(name, value, low, high)| {
-            format!("it needs {name} {value:.1}°, outside {low}..{high}°")
+            format!("{name} {value:.2}° is outside the data ({low}..{high}°), where the tables extrapolate linearly")
         })
+        .collect()
 }
 
 /// The six unknowns: throttle, elevator, aileron, rudder (rad), alpha, beta (rad).
@@ -336,7 +357,10 @@ fn max_abs(r: &[f64]) -> f64 {
 fn solve<const N: usize>(
     x0: [f64; N],
     f: impl Fn(&[f64; N]) -> [f64; N],
-) -> Result<([f64; N], usize), TrimError> {
+) -> Result<([f64; N], usize), TrimError>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+{
     let fail = |r: &[f64; N], message: &str| TrimError {
         residual: max_abs(r),
         message: message.to_owned(),
@@ -352,7 +376,8 @@ fn solve<const N: usize>(
         if size <= TARGET_RESIDUAL {
             return Ok((x, iteration));
         }
-        let Some(step) = solve_linear(jacobian(&f, &x), r.map(|v| -v)) else {
+        let step = jacobian(&f, &x).lu().solve(&-SVector::from(r));
+        let Some(step) = step.filter(|s| s.iter().all(|v| v.is_finite())) else {
             return Err(fail(&r, "singular Jacobian"));
         };
         // Backtrack until |f|² decreases (Armijo, with the Newton direction's slope -2|f|²).
@@ -384,9 +409,12 @@ fn solve<const N: usize>(
     }
 }
 
-/// Central-difference Jacobian, `j[row][column] = ∂f_row / ∂x_column`.
-fn jacobian<const N: usize>(f: &impl Fn(&[f64; N]) -> [f64; N], x: &[f64; N]) -> [[f64; N]; N] {
-    let mut j = [[0.0; N]; N];
+/// Central-difference Jacobian, `j[(row, column)] = ∂f_row / ∂x_column`.
+fn jacobian<const N: usize>(
+    f: &impl Fn(&[f64; N]) -> [f64; N],
+    x: &[f64; N],
+) -> SMatrix<f64, N, N> {
+    let mut j = SMatrix::zeros();
     for column in 0..N {
         let mut ahead = *x;
         let mut behind = *x;
@@ -394,36 +422,10 @@ fn jacobian<const N: usize>(f: &impl Fn(&[f64; N]) -> [f64; N], x: &[f64; N]) ->
         behind[column] -= JACOBIAN_STEP;
         let (fa, fb) = (f(&ahead), f(&behind));
         for row in 0..N {
-            j[row][column] = (fa[row] - fb[row]) / (2.0 * JACOBIAN_STEP);
+            j[(row, column)] = (fa[row] - fb[row]) / (2.0 * JACOBIAN_STEP);
         }
     }
     j
-}
-
-/// Solves `a x = b` by Gaussian elimination with partial pivoting; `None` if `a` is singular.
-fn solve_linear<const N: usize>(mut a: [[f64; N]; N], mut b: [f64; N]) -> Option<[f64; N]> {
-    for k in 0..N {
-        let pivot = (k..N).max_by(|&i, &j| a[i][k].abs().total_cmp(&a[j][k].abs()))?;
-        if a[pivot][k] == 0.0 || a[pivot][k].is_nan() {
-            return None;
-        }
-        a.swap(k, pivot);
-        b.swap(k, pivot);
-        let pivot_row = a[k];
-        for i in k + 1..N {
-            let factor = a[i][k] / pivot_row[k];
-            for (entry, above) in a[i][k..].iter_mut().zip(&pivot_row[k..]) {
-                *entry -= factor * above;
-            }
-            b[i] -= factor * b[k];
-        }
-    }
-    let mut x = [0.0; N];
-    for k in (0..N).rev() {
-        let tail: f64 = (k + 1..N).map(|j| a[k][j] * x[j]).sum();
-        x[k] = (b[k] - tail) / a[k][k];
-    }
-    Some(x)
 }
 
 #[cfg(test)]
@@ -636,27 +638,88 @@ mod tests {
         assert!(failures.is_empty(), "{}", failures.join("\n"));
     }
 
+    /// Stevens & Lewis Table 3.6-2 (`docs/data.md`): steady wings-level flight at sea level,
+    /// xcg 0.35, as printed: airspeed ft/s, throttle, alpha deg, elevator deg.
+    const TABLE_3_6_2: [(f64, &str, &str, &str); 16] = [
+        (130.0, "0.816", "45.6", "20.1"),
+        (140.0, "0.736", "40.3", "-1.36"),
+        (150.0, "0.619", "34.6", "0.173"),
+        (170.0, "0.464", "27.2", "0.621"),
+        (200.0, "0.287", "19.7", "0.723"),
+        (260.0, "0.148", "11.6", "-0.09"),
+        (300.0, "0.122", "8.49", "-0.591"),
+        (350.0, "0.107", "5.87", "-0.539"),
+        (400.0, "0.108", "4.16", "-0.591"),
+        (440.0, "0.113", "3.19", "-0.671"),
+        (500.0, "0.137", "2.14", "-0.756"),
+        (540.0, "0.16", "1.63", "-0.798"),
+        (600.0, "0.2", "1.04", "-0.846"),
+        (640.0, "0.23", "0.742", "-0.871"),
+        (700.0, "0.282", "0.382", "-0.9"),
+        (800.0, "0.378", "-0.045", "-0.943"),
+    ];
+
+    /// Whether `value` is `printed` to its last printed digit.
+    fn as_printed(value: f64, printed: &str) -> bool {
+        let decimals = printed.split('.').nth(1).map_or(0, str::len);
+        let expected: f64 = printed.parse().unwrap();
+        (value - expected).abs() <= 0.5 * 10f64.powi(-(decimals as i32))
+    }
+
     #[test]
-    fn linear_solve_pivots() {
-        let x = solve_linear(
-            [[0.0, 2.0, 1.0], [1.0, 1.0, 0.0], [3.0, 0.0, 1.0]],
-            [5.0, 3.0, 6.0],
-        )
-        .unwrap();
-        for (v, e) in x.iter().zip([1.4, 1.6, 1.8]) {
-            assert!((v - e).abs() < 1e-14, "{x:?}");
+    fn level_flight_from_130_to_800_ft_s_matches_table_3_6_2() {
+        let af = Airframe::new(0.35);
+        let mut failures = Vec::new();
+        for (vt, throttle, alpha, elevator) in TABLE_3_6_2 {
+            let t = trim(&wings_level(vt * FT, 0.0, 0.0), &af).unwrap();
+            assert_steady(&t, &af);
+            let ours = [
+                t.controls.throttle,
+                t.alpha * RTOD,
+                t.controls.elevator * RTOD,
+            ];
+            for ((name, value), printed) in ["throttle", "alpha", "elevator"]
+                .iter()
+                .zip(ours)
+                .zip([throttle, alpha, elevator])
+            {
+                if !as_printed(value, printed) {
+                    failures.push(format!("{vt} ft/s: {name} {value:.5}, printed {printed}"));
+                }
+            }
+            // only the slowest lies outside the data: alpha 45.6° beyond the tables' 45°
+            assert_eq!(
+                t.outside_data.len(),
+                usize::from(vt == 130.0),
+                "{vt}: {:?}",
+                t.outside_data
+            );
         }
-        assert!(solve_linear([[1.0, 2.0], [2.0, 4.0]], [1.0, 2.0])
-            .is_none_or(|x| !x.iter().all(|v| v.is_finite())));
+        assert!(failures.is_empty(), "{}", failures.join("\n"));
+    }
+
+    #[test]
+    fn a_trim_outside_the_data_is_a_trim_that_says_so() {
+        let af = Airframe::new(0.35);
+        let t = trim(&wings_level(130.0 * FT, 0.0, 0.0), &af).unwrap();
+        assert!(t.residual < 1e-9);
+        let [warning] = &t.outside_data[..] else {
+            panic!("{:?}", t.outside_data)
+        };
+        assert!(
+            warning.contains("alpha 45.59°") && warning.contains("outside the data"),
+            "{warning}"
+        );
     }
 
     #[test]
     fn too_slow_to_fly_is_an_error_with_the_residual() {
         let af = Airframe::new(0.35);
-        // the equations have a root there, but at alpha 45.1° and elevator 257°
+        // the equations have a root there, but at alpha 45.1° and elevator 257°: no surface
+        // deflects so far
         let e = trim(&wings_level(30.0, 0.0, 0.0), &af).unwrap_err();
         assert!(
-            e.to_string().contains("alpha") && e.to_string().contains("max residual"),
+            e.to_string().contains("elevator 257.3°") && e.to_string().contains("max residual"),
             "{e}"
         );
         assert!(trim(&wings_level(0.0, 0.0, 0.0), &af).is_err());
