@@ -1,6 +1,6 @@
 //! The FMI layer's FMU-state handling, driven through its safe API with the F-16 as model.
 
-use flightfmu::fmi::{blob, Instance, Log, Model};
+use flightfmu::fmi::{serialized, Instance, Log, Model};
 use flightfmu::models::f16::F16;
 
 fn initialized() -> Instance<F16> {
@@ -15,17 +15,18 @@ fn initialized() -> Instance<F16> {
 /// careless or malicious tool could hand in.
 fn edited(f16: &Instance<F16>, edit: impl FnOnce(&mut Vec<u8>)) -> Vec<u8> {
     let info = F16::info();
-    let bytes = f16.serialize(&f16.snapshot());
-    let mut payload = blob::open(info.identifier, info.guid(), &bytes)
+    let bytes = f16.serialize(&f16.snapshot()).unwrap();
+    let mut payload = serialized::open(info.identifier, info.guid(), &bytes)
         .unwrap()
         .to_vec();
     edit(&mut payload);
-    blob::seal(info.identifier, info.guid(), &payload)
+    serialized::seal(info.identifier, info.guid(), &payload)
 }
 
-// Payload layout: mode u8, start time f64, time f64, dirty u8, count u32, then per value a
-// type tag and the value; xcg is the first variable.
-const XCG: usize = 1 + 8 + 8 + 1 + 4 + 1;
+// Payload layout (postcard): the mode (a 1-byte variant index), start time f64, time f64,
+// dirty (1 byte), the number of values (a 1-byte varint below 128), then per value its type
+// (1 byte) and the value, little-endian; xcg is the first variable.
+const XCG: usize = 1 + 8 + 8 + 1 + 1 + 1;
 
 #[test]
 fn a_state_with_a_parameter_outside_its_range_is_refused_like_a_set() {
@@ -63,7 +64,7 @@ fn the_start_time_travels_with_the_state() {
     a.setup_experiment(5.0, None).unwrap();
     let saved = a.snapshot();
     let mut b = Instance::<F16>::new(Log::silent());
-    b.restore(&b.deserialize(&a.serialize(&saved)).unwrap());
+    b.restore(&b.deserialize(&a.serialize(&saved).unwrap()).unwrap());
     b.enter_initialization_mode().unwrap();
     b.exit_initialization_mode().unwrap();
     assert_eq!(b.time(), 5.0);

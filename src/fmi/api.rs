@@ -14,7 +14,7 @@ use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use super::ffi::*;
-use super::instance::{allowed, Instance, Refused, Snapshot};
+use super::instance::{allowed, Instance, ErrorStatus, Snapshot};
 use super::log::{Log, Severity};
 use super::model::Model;
 use super::values::Value;
@@ -64,7 +64,7 @@ fn panic_message(panic: &(dyn Any + Send)) -> String {
 unsafe fn with_instance<M: Model>(
     c: fmi2Component,
     function: &'static str,
-    body: impl FnOnce(&mut Instance<M>) -> Result<fmi2Status, Refused>,
+    body: impl FnOnce(&mut Instance<M>) -> Result<fmi2Status, ErrorStatus>,
 ) -> fmi2Status {
     with_handle::<M>(c, function, |h| body(&mut h.instance))
 }
@@ -73,7 +73,7 @@ unsafe fn with_instance<M: Model>(
 unsafe fn with_handle<M: Model>(
     c: fmi2Component,
     function: &'static str,
-    body: impl FnOnce(&mut Handle<M>) -> Result<fmi2Status, Refused>,
+    body: impl FnOnce(&mut Handle<M>) -> Result<fmi2Status, ErrorStatus>,
 ) -> fmi2Status {
     // Without a valid instance there is no logger to explain this: only the status is left.
     let Some(handle) = handle::<M>(c) else {
@@ -89,7 +89,7 @@ unsafe fn with_handle<M: Model>(
     }
 }
 
-fn done(result: Result<(), Refused>) -> Result<fmi2Status, Refused> {
+fn done(result: Result<(), ErrorStatus>) -> Result<fmi2Status, ErrorStatus> {
     result.map(|()| fmi2OK)
 }
 
@@ -114,7 +114,7 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     }
 }
 
-fn null(instance: &Instance<impl Model>, function: &str, argument: &str) -> Refused {
+fn null(instance: &Instance<impl Model>, function: &str, argument: &str) -> ErrorStatus {
     instance.refuse(function, &format!("{argument} is NULL"))
 }
 
@@ -483,7 +483,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
         let Some(size) = size.as_mut() else {
             return Err(null(i, F, "size"));
         };
-        *size = i.serialize(&saved.snapshot).len();
+        *size = i.serialize(&saved.snapshot).map_err(|e| i.refuse(F, &e))?.len();
         Ok(fmi2OK)
     })
 }
@@ -500,20 +500,20 @@ pub unsafe fn serialize_fmu_state<M: Model>(
         let Some(saved) = state_handle::<M>(state) else {
             return Err(i.refuse(F, "FMUstate is NULL or not a state of this FMU"));
         };
-        let blob = i.serialize(&saved.snapshot);
-        if size != blob.len() {
+        let serialized = i.serialize(&saved.snapshot).map_err(|e| i.refuse(F, &e))?;
+        if size != serialized.len() {
             return Err(i.refuse(
                 F,
                 &format!(
                     "size = {size}, but the state takes {} bytes (fmi2SerializedFMUstateSize)",
-                    blob.len()
+                    serialized.len()
                 ),
             ));
         }
         let Some(out) = slice_mut(bytes as *mut u8, size) else {
             return Err(null(i, F, "serializedState"));
         };
-        out.copy_from_slice(&blob);
+        out.copy_from_slice(&serialized);
         Ok(fmi2OK)
     })
 }
@@ -527,13 +527,13 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     const F: &str = "fmi2DeSerializeFMUstate";
     with_handle::<M>(c, F, |h| {
         h.instance.expect(F, allowed::ALIVE)?;
-        let Some(blob) = slice(bytes as *const u8, size) else {
+        let Some(serialized) = slice(bytes as *const u8, size) else {
             return Err(null(&h.instance, F, "serializedState"));
         };
         if state.is_null() {
             return Err(null(&h.instance, F, "FMUstate"));
         }
-        match h.instance.deserialize(blob) {
+        match h.instance.deserialize(serialized) {
             Ok(snapshot) => {
                 put_state(h, state, snapshot);
                 Ok(fmi2OK)

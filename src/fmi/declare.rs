@@ -473,3 +473,41 @@ macro_rules! model_variables {
         }
     };
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    crate::variables! {
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct Outputs {
+            /// First
+            a: f64 = output("m"),
+            /// Second
+            b: f64 = output("m"),
+            /// Third
+            on: bool = boolean_output(),
+        }
+    }
+
+    #[test]
+    fn outputs_are_written_all_or_none_and_a_non_finite_one_is_named() {
+        let slot = Slot::<Outputs>::at(0);
+        let mut values = Values::start(Outputs::VARIABLES);
+        let good = Outputs {
+            a: 1.0,
+            b: 2.0,
+            on: true,
+        };
+        slot.write_finite(&mut values, &good).unwrap();
+        let bad = Outputs {
+            a: 5.0,
+            b: f64::NAN,
+            on: false,
+        };
+        let err = slot.write_finite(&mut values, &bad).unwrap_err();
+        assert!(err.contains("b = NaN"), "{err}");
+        assert_eq!(slot.read(&values), good, "nothing written");
+        assert_eq!(values.real(slot.vr(Outputs::b)), 2.0);
+    }
+}

@@ -363,6 +363,36 @@ pub const UNITS: &[Unit] = &[
         factor: 1.0,
         display: None,
     },
+    Unit {
+        name: "1/s2",
+        base: &[("s", -2)],
+        factor: 1.0,
+        display: None,
+    },
+    Unit {
+        name: "1/s3",
+        base: &[("s", -3)],
+        factor: 1.0,
+        display: None,
+    },
+    Unit {
+        name: "s2",
+        base: &[("s", 2)],
+        factor: 1.0,
+        display: None,
+    },
+    Unit {
+        name: "rad/s2",
+        base: &[("rad", 1), ("s", -2)],
+        factor: 1.0,
+        display: Some(("deg/s2", RAD_TO_DEG)),
+    },
+    Unit {
+        name: "rad.s/m",
+        base: &[("rad", 1), ("s", 1), ("m", -1)],
+        factor: 1.0,
+        display: Some(("deg.s/m", RAD_TO_DEG)),
+    },
 ];
 
 pub fn unit(name: &str) -> Option<&'static Unit> {

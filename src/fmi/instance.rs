@@ -1,22 +1,23 @@
 //! One FMU instance: the standard's call-order state machine, values, time and the model.
 //! Everything here is safe Rust; the C boundary is in `api.rs`.
 
-use super::blob::{self, Reader, Writer};
-use super::description::{Causality, Start};
+use serde::{Deserialize, Serialize};
+
+use super::description::Causality;
 use super::ffi::*;
 use super::log::{Log, Severity};
 use super::model::Model;
+use super::serialized;
 use super::values::{check_set, check_value, SetPhase, Value, Values};
 
-/// The states of the FMI 2.0 Co-Simulation state machine. `StepInProgress` never occurs:
-/// fmi2DoStep returns only when the step is done.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// The states of the FMI 2.0 Co-Simulation state machine that occur: fmi2DoStep returns only
+/// when the step is done, so never `stepInProgress`, nor `stepFailed` or `stepCanceled` (a
+/// step that fails is an error, with the instance in `Error`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Mode {
     Instantiated,
     InitializationMode,
     StepComplete,
-    StepFailed,
-    StepCanceled,
     Terminated,
     Error,
     Fatal,
@@ -31,28 +32,17 @@ pub mod allowed {
         Instantiated,
         InitializationMode,
         StepComplete,
-        StepFailed,
-        StepCanceled,
         Terminated,
         Error,
     ];
     pub const SETUP: &[Mode] = &[Instantiated];
     pub const EXIT_INITIALIZATION: &[Mode] = &[InitializationMode];
-    pub const TERMINATE: &[Mode] = &[StepComplete, StepFailed];
-    pub const GET: &[Mode] = &[
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        StepCanceled,
-        Terminated,
-        Error,
-    ];
+    pub const TERMINATE: &[Mode] = &[StepComplete];
+    pub const GET: &[Mode] = &[InitializationMode, StepComplete, Terminated, Error];
     pub const SET: &[Mode] = &[Instantiated, InitializationMode, StepComplete];
-    pub const OUTPUT_DERIVATIVES: &[Mode] =
-        &[StepComplete, StepFailed, StepCanceled, Terminated, Error];
+    pub const OUTPUT_DERIVATIVES: &[Mode] = &[StepComplete, Terminated, Error];
     pub const DO_STEP: &[Mode] = &[StepComplete];
-    pub const CANCEL_STEP: &[Mode] = &[]; // StepInProgress only, which never occurs
-    pub const STATUS: &[Mode] = &[StepComplete, StepFailed, Terminated];
+    pub const STATUS: &[Mode] = &[StepComplete, Terminated];
 }
 
 /// What fmi2GetFMUstate saves: everything that makes up the instance's simulation state.
@@ -77,8 +67,8 @@ pub struct Instance<M: Model> {
     model: M,
 }
 
-/// A refused or failed call: the status to return (the message is logged already).
-pub type Refused = fmi2Status;
+/// The status of a call that was refused or failed, its message logged already.
+pub type ErrorStatus = fmi2Status;
 
 impl<M: Model> Instance<M> {
     pub fn new(log: Log) -> Self {
@@ -107,14 +97,14 @@ impl<M: Model> Instance<M> {
     }
 
     /// Logs an error for `function` and returns fmi2Error; the instance is unchanged.
-    pub fn refuse(&self, function: &str, message: &str) -> Refused {
+    pub fn refuse(&self, function: &str, message: &str) -> ErrorStatus {
         self.log
             .message(Severity::Error, &format!("{function}: {message}"));
         fmi2Error
     }
 
     /// The model could not go on: log, enter the error state.
-    fn fail(&mut self, function: &str, message: &str) -> Refused {
+    fn fail(&mut self, function: &str, message: &str) -> ErrorStatus {
         self.mode = Error;
         self.refuse(function, message)
     }
@@ -135,7 +125,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// Checks the call order: `function` may be called only in `modes`.
-    pub fn expect(&self, function: &str, modes: &[Mode]) -> Result<(), Refused> {
+    pub fn expect(&self, function: &str, modes: &[Mode]) -> Result<(), ErrorStatus> {
         if modes.contains(&self.mode) {
             Ok(())
         } else {
@@ -155,7 +145,7 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), Refused> {
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), ErrorStatus> {
         const F: &str = "fmi2SetupExperiment";
         self.expect(F, allowed::SETUP)?;
         if !start.is_finite() {
@@ -174,7 +164,7 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    pub fn enter_initialization_mode(&mut self) -> Result<(), Refused> {
+    pub fn enter_initialization_mode(&mut self) -> Result<(), ErrorStatus> {
         self.expect("fmi2EnterInitializationMode", allowed::SETUP)?;
         self.mode = InitializationMode;
         self.time = self.start_time;
@@ -182,7 +172,7 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    pub fn exit_initialization_mode(&mut self) -> Result<(), Refused> {
+    pub fn exit_initialization_mode(&mut self) -> Result<(), ErrorStatus> {
         const F: &str = "fmi2ExitInitializationMode";
         self.expect(F, allowed::EXIT_INITIALIZATION)?;
         self.initialize_if_dirty(F)?;
@@ -192,7 +182,7 @@ impl<M: Model> Instance<M> {
 
     /// In initialization mode the outputs follow the values set so far. A failure leaves the
     /// instance in initialization mode, so the importer can correct a parameter and go on.
-    fn initialize_if_dirty(&mut self, function: &str) -> Result<(), Refused> {
+    fn initialize_if_dirty(&mut self, function: &str) -> Result<(), ErrorStatus> {
         if self.mode != InitializationMode || !self.dirty {
             return Ok(());
         }
@@ -211,13 +201,13 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    pub fn terminate(&mut self) -> Result<(), Refused> {
+    pub fn terminate(&mut self) -> Result<(), ErrorStatus> {
         self.expect("fmi2Terminate", allowed::TERMINATE)?;
         self.mode = Terminated;
         Ok(())
     }
 
-    pub fn reset(&mut self) -> Result<(), Refused> {
+    pub fn reset(&mut self) -> Result<(), ErrorStatus> {
         self.expect("fmi2Reset", allowed::ALIVE)?;
         self.mode = Instantiated;
         self.start_time = 0.0;
@@ -229,7 +219,7 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), Refused> {
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), ErrorStatus> {
         const F: &str = "fmi2SetDebugLogging";
         self.expect(F, allowed::ALIVE)?;
         self.log
@@ -245,7 +235,7 @@ impl<M: Model> Instance<M> {
         vrs: &[fmi2ValueReference],
         out: &mut [T],
         mut read: impl FnMut(&Value) -> Option<T>,
-    ) -> Result<(), Refused> {
+    ) -> Result<(), ErrorStatus> {
         self.expect(function, allowed::GET)?;
         self.initialize_if_dirty(function)?;
         let variables = M::info().variables;
@@ -284,7 +274,7 @@ impl<M: Model> Instance<M> {
         function: &str,
         vrs: &[fmi2ValueReference],
         values: Vec<Value>,
-    ) -> Result<(), Refused> {
+    ) -> Result<(), ErrorStatus> {
         self.expect(function, allowed::SET)?;
         let phase = if self.mode == StepComplete {
             SetPhase::Running
@@ -306,7 +296,7 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    pub fn do_step(&mut self, current: f64, step: f64) -> Result<(), Refused> {
+    pub fn do_step(&mut self, current: f64, step: f64) -> Result<(), ErrorStatus> {
         const F: &str = "fmi2DoStep";
         self.expect(F, allowed::DO_STEP)?;
         if !step.is_finite() || step <= 0.0 {
@@ -356,116 +346,81 @@ impl<M: Model> Instance<M> {
         self.model = snapshot.model.clone();
     }
 
-    pub fn serialize(&self, snapshot: &Snapshot<M>) -> Vec<u8> {
-        let mut w = Writer::default();
-        w.u8(mode_code(snapshot.mode));
-        w.f64(snapshot.start_time);
-        w.f64(snapshot.time);
-        w.bool(snapshot.dirty);
-        w.u32(snapshot.values.len() as u32);
-        for value in snapshot.values.items() {
-            match value {
-                Value::Real(r) => {
-                    w.u8(0);
-                    w.f64(*r)
-                }
-                Value::Integer(i) => {
-                    w.u8(1);
-                    w.i32(*i)
-                }
-                Value::Boolean(b) => {
-                    w.u8(2);
-                    w.bool(*b)
-                }
-                Value::String(s) => {
-                    w.u8(3);
-                    w.bytes(s.as_bytes())
-                }
-            }
-        }
-        let mut model = Writer::default();
-        snapshot.model.save(&mut model);
-        w.bytes(&model.into_bytes());
+    /// The bytes of an FMU state: its [`Payload`] in postcard, in the checked envelope.
+    pub fn serialize(&self, snapshot: &Snapshot<M>) -> Result<Vec<u8>, String> {
+        let payload = Payload {
+            mode: snapshot.mode,
+            start_time: snapshot.start_time,
+            time: snapshot.time,
+            dirty: snapshot.dirty,
+            values: snapshot.values.items().to_vec(),
+            model: snapshot.model.save(),
+        };
+        let bytes = postcard::to_stdvec(&payload)
+            .map_err(|e| format!("the state cannot be serialized: {e}"))?;
         let info = M::info();
-        blob::seal(info.identifier, info.guid(), &w.into_bytes())
+        Ok(serialized::seal(info.identifier, info.guid(), &bytes))
     }
 
-    pub fn deserialize(&self, blob: &[u8]) -> Result<Snapshot<M>, String> {
+    /// The FMU state in `bytes`, checked as a set is: a state is not trusted more.
+    pub fn deserialize(&self, bytes: &[u8]) -> Result<Snapshot<M>, String> {
         let info = M::info();
-        let payload = blob::open(info.identifier, info.guid(), blob)?;
-        let mut r = Reader::new(payload);
-        let mode = mode_from_code(r.u8()?)?;
-        let start_time = r.f64()?;
-        let time = r.f64()?;
-        if !start_time.is_finite() || !time.is_finite() {
+        let payload = serialized::open(info.identifier, info.guid(), bytes)?;
+        let (p, rest): (Payload<M::Saved>, _) = postcard::take_from_bytes(payload)
+            .map_err(|e| format!("the state cannot be read: {e}"))?;
+        if !rest.is_empty() {
+            return Err("the state has trailing bytes".into());
+        }
+        if p.mode == Fatal {
+            return Err("the state is of an instance in the fatal state".into());
+        }
+        if !p.start_time.is_finite() || !p.time.is_finite() {
             return Err("the state's time is not a finite number".into());
         }
-        let dirty = r.bool()?;
-        let count = r.u32()? as usize;
-        if count != info.variables.len() {
+        if p.values.len() != info.variables.len() {
             return Err(format!(
-                "the state has {count} variables; this FMU has {}",
+                "the state has {} variables; this FMU has {}",
+                p.values.len(),
                 info.variables.len()
             ));
         }
-        let mut items = Vec::with_capacity(count);
-        for v in info.variables {
-            let value = match (r.u8()?, v.start) {
-                (0, Start::Real(_)) => Value::Real(r.f64()?),
-                (1, Start::Integer(_)) => Value::Integer(r.i32()?),
-                (2, Start::Boolean(_)) => Value::Boolean(r.bool()?),
-                (3, Start::String(_)) => Value::String(
-                    std::ffi::CString::new(r.bytes()?)
-                        .map_err(|_| format!("{} holds a NUL byte", v.name))?,
-                ),
-                (tag, _) => {
-                    return Err(format!(
-                        "{} has type tag {tag}, which is not a {}",
-                        v.name,
-                        v.start.type_name()
-                    ))
-                }
-            };
-            // What an importer could set is checked as a set is: a state is not trusted more.
-            if matches!(v.causality, Causality::Parameter | Causality::Input) {
-                check_value(v, &value).map_err(|e| format!("in the state, {e}"))?;
+        for (v, value) in info.variables.iter().zip(&p.values) {
+            if value.type_name() != v.start.type_name() {
+                return Err(format!(
+                    "{} holds a {}, not a {}",
+                    v.name,
+                    value.type_name(),
+                    v.start.type_name()
+                ));
             }
-            items.push(value);
+            // What an importer could set is checked as a set is.
+            if matches!(v.causality, Causality::Parameter | Causality::Input) {
+                check_value(v, value).map_err(|e| format!("in the state, {e}"))?;
+            }
         }
         let mut values = Values::start(info.variables);
-        values.replace(items);
+        values.replace(p.values);
         let mut model = M::new();
-        let mut model_reader = Reader::new(r.bytes()?);
-        model.load(&mut model_reader, &values)?;
-        if !model_reader.is_empty() || !r.is_empty() {
-            return Err("the state has trailing bytes".into());
-        }
+        model.load(p.model, &values)?;
         Ok(Snapshot {
-            mode,
-            start_time,
-            time,
+            mode: p.mode,
+            start_time: p.start_time,
+            time: p.time,
             values,
-            dirty,
+            dirty: p.dirty,
             model,
         })
     }
 }
 
-fn mode_code(mode: Mode) -> u8 {
-    mode as u8
-}
-
-fn mode_from_code(code: u8) -> Result<Mode, String> {
-    [
-        Instantiated,
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        StepCanceled,
-        Terminated,
-        Error,
-    ]
-    .into_iter()
-    .find(|m| *m as u8 == code)
-    .ok_or_else(|| format!("invalid instance state code {code}"))
+/// What a serialized FMU state holds: the instance's part of a [`Snapshot`] and what the
+/// model saves.
+#[derive(Serialize, Deserialize)]
+struct Payload<S> {
+    mode: Mode,
+    start_time: f64,
+    time: f64,
+    dirty: bool,
+    values: Vec<Value>,
+    model: S,
 }

@@ -8,7 +8,6 @@
 //! ```
 
 pub mod api;
-pub mod blob;
 pub mod declare;
 pub mod description;
 mod export;
@@ -17,6 +16,7 @@ pub mod instance;
 pub mod log;
 pub mod model;
 pub mod platform;
+pub mod serialized;
 pub mod values;
 
 pub use declare::{Group, Slot};

@@ -1,12 +1,17 @@
 //! What a model implements to become an FMU. The model never sees a raw pointer or an FMI
 //! status; the layer never knows physics.
 
-use super::blob::{Reader, Writer};
+use serde::{de::DeserializeOwned, Serialize};
+
 use super::description::ModelInfo;
 use super::log::Log;
 use super::values::Values;
 
 pub trait Model: Clone + Send + Sized + 'static {
+    /// What the model keeps beyond its variables (integrator states, timers, ...), saved in an
+    /// FMU state through its serde derives.
+    type Saved: Serialize + DeserializeOwned;
+
     /// The model's description: identifier, variables, default experiment.
     fn info() -> &'static ModelInfo;
 
@@ -22,11 +27,11 @@ pub trait Model: Clone + Send + Sized + 'static {
     /// outputs. On `Err` the model and the values must be left as they were before the call.
     fn do_step(&mut self, time: f64, step: f64, values: &mut Values) -> Result<(), String>;
 
-    /// Writes the model's internal state (what is not in `values`) for an FMU state.
-    fn save(&self, out: &mut Writer);
+    /// The model's internal state (what is not in `values`) for an FMU state.
+    fn save(&self) -> Self::Saved;
 
-    /// Reads what [`Model::save`] wrote, with `values` already restored (so that what the
-    /// model derives from its parameters can be rebuilt); must reject, not trust, anything
-    /// malformed.
-    fn load(&mut self, input: &mut Reader, values: &Values) -> Result<(), String>;
+    /// Takes back what [`Model::save`] gave, with `values` already restored (so that what the
+    /// model derives from its parameters can be rebuilt). A serialized state may come from
+    /// anywhere: check it (finite numbers, indices in range), never trust it.
+    fn load(&mut self, saved: Self::Saved, values: &Values) -> Result<(), String>;
 }

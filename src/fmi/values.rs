@@ -3,9 +3,11 @@
 
 use std::ffi::CString;
 
+use serde::{Deserialize, Serialize};
+
 use super::description::{Causality, Start, Variability, Variable};
 
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub enum Value {
     Real(f64),
     Integer(i32),
@@ -14,7 +16,7 @@ pub enum Value {
 }
 
 impl Value {
-    fn type_name(&self) -> &'static str {
+    pub fn type_name(&self) -> &'static str {
         match self {
             Value::Real(_) => "Real",
             Value::Integer(_) => "Integer",
@@ -122,23 +124,6 @@ impl Values {
         self.items[vr.into() as usize] = Value::Boolean(value);
     }
 
-    /// Writes computed outputs, all or none: if one is not finite nothing is written and the
-    /// message names it (a model's way to refuse a step whose results make no sense).
-    pub fn set_finite_reals<V: Into<u32> + Copy>(
-        &mut self,
-        variables: &[Variable],
-        outputs: &[(V, f64)],
-    ) -> Result<(), String> {
-        if let Some((v, x)) = outputs.iter().find(|(_, x)| !x.is_finite()) {
-            let name = variables.get((*v).into() as usize).map_or("?", |v| v.name);
-            return Err(format!("the output {name} = {x} is not finite (inputs or parameters out of any flight's range)"));
-        }
-        for &(vr, value) in outputs {
-            self.set_real(vr, value);
-        }
-        Ok(())
-    }
-
     /// Writes a String (for tools that drive a model directly; importers go through
     /// [`check_set`]).
     pub fn set_string(&mut self, vr: impl Into<u32>, value: &str) {
@@ -211,32 +196,5 @@ pub fn check_value(v: &Variable, value: &Value) -> Result<(), String> {
             v.range_text()
         )),
         _ => Ok(()),
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    const VARIABLES: &[Variable] = &[
-        Variable::output("a", "m", "first"),
-        Variable::output("b", "m", "second"),
-    ];
-
-    #[test]
-    fn outputs_are_written_all_or_none_and_a_non_finite_one_is_named() {
-        let mut values = Values::start(VARIABLES);
-        values
-            .set_finite_reals(VARIABLES, &[(0u32, 1.0), (1u32, 2.0)])
-            .unwrap();
-        let err = values
-            .set_finite_reals(VARIABLES, &[(0u32, 5.0), (1u32, f64::NAN)])
-            .unwrap_err();
-        assert!(err.contains("b = NaN"), "{err}");
-        assert_eq!(
-            (values.real(0u32), values.real(1u32)),
-            (1.0, 2.0),
-            "nothing written"
-        );
     }
 }

@@ -12,7 +12,6 @@ use nalgebra::{Vector3, Vector4};
 use super::dynamics::{self, Commands, Plant, State};
 use super::params::{DuctedFanParams, Ground};
 use super::trim::{self, HoverRequest};
-use crate::fmi::blob::{Reader, Writer};
 use crate::fmi::log::Severity;
 use crate::fmi::{Log, Model, ModelInfo, Values};
 use crate::math::attitude::Euler;
@@ -297,6 +296,9 @@ impl DuctedFan {
 }
 
 impl Model for DuctedFan {
+    /// The rigid body's numbers, then the vanes and the rotor speed.
+    type Saved = Vec<f64>;
+
     fn info() -> &'static ModelInfo {
         &INFO
     }
@@ -350,17 +352,19 @@ impl Model for DuctedFan {
         Ok(())
     }
 
-    fn save(&self, out: &mut Writer) {
+    fn save(&self) -> Vec<f64> {
         let x = &self.state.state;
         let mut numbers = self.state.save_body().to_vec();
         numbers.extend(x.vanes.iter());
         numbers.push(x.rotor_speed);
-        out.f64s(&numbers);
+        numbers
     }
 
-    fn load(&mut self, input: &mut Reader, values: &Values) -> Result<(), String> {
+    fn load(&mut self, n: Vec<f64>, values: &Values) -> Result<(), String> {
         let config = Config::from(values);
-        let n = input.f64s(SAVED_BODY_LEN + 5)?;
+        if n.len() != SAVED_BODY_LEN + 5 {
+            return Err(format!("the saved ducted-fan state holds {} numbers where {} were expected", n.len(), SAVED_BODY_LEN + 5));
+        }
         let (body, own) = n.split_at(SAVED_BODY_LEN);
         if own.iter().any(|v| !v.is_finite()) {
             return Err("the saved ducted-fan state holds a non-finite number".into());

@@ -5,7 +5,6 @@ use std::sync::LazyLock;
 
 use super::fmu::{DuctedFan, Variables, INFO};
 use super::params::{DuctedFanParams, Ground};
-use crate::fmi::blob::{Reader, Writer};
 use crate::fmi::{Log, Model, Values};
 
 static PARAMS: LazyLock<DuctedFanParams> = LazyLock::new(DuctedFanParams::default);
@@ -37,11 +36,9 @@ fn values_with(reals: &[(&str, f64)], integers: &[(&str, i32)]) -> Values {
     values
 }
 
-/// What the model saves of itself: equal bytes, equal states.
-fn saved(model: &DuctedFan) -> Vec<u8> {
-    let mut w = Writer::default();
-    model.save(&mut w);
-    w.into_bytes()
+/// What the model saves of itself: equal numbers, equal states.
+fn saved(model: &DuctedFan) -> Vec<f64> {
+    model.save()
 }
 
 fn initialized(values: &mut Values) -> DuctedFan {
@@ -321,10 +318,10 @@ fn saved_state_round_trips() {
     );
     let mut model = initialized(&mut values);
     model.do_step(0.0, 0.05, &mut values).unwrap();
-    let bytes = saved(&model);
+    let numbers = saved(&model);
     let mut other = DuctedFan::new();
-    other.load(&mut Reader::new(&bytes), &values).unwrap();
-    assert_eq!(saved(&other), bytes);
+    other.load(numbers.clone(), &values).unwrap();
+    assert_eq!(saved(&other), numbers);
     // and it flies on the same
     let mut again = values.clone();
     model.do_step(0.05, 0.05, &mut values).unwrap();

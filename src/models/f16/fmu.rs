@@ -7,7 +7,6 @@ use nalgebra::Vector3;
 
 use super::dynamics::{self, Airframe, Controls, State, StateDerivative};
 use super::trim::{self, TrimKind, TrimRequest};
-use crate::fmi::blob::{Reader, Writer};
 use crate::fmi::log::Severity;
 use crate::fmi::{Log, Model, ModelInfo, Values};
 use crate::math::attitude::Euler;
@@ -482,6 +481,9 @@ impl F16 {
 }
 
 impl Model for F16 {
+    /// The rigid body's numbers, then the surfaces and the power.
+    type Saved = Vec<f64>;
+
     fn info() -> &'static ModelInfo {
         &INFO
     }
@@ -539,17 +541,19 @@ impl Model for F16 {
         Ok(())
     }
 
-    fn save(&self, out: &mut Writer) {
+    fn save(&self) -> Vec<f64> {
         let x = &self.state.state;
         let mut numbers = self.state.save_body().to_vec();
         numbers.extend(x.surfaces.iter());
         numbers.push(x.airframe.power);
-        out.f64s(&numbers);
+        numbers
     }
 
-    fn load(&mut self, input: &mut Reader, values: &Values) -> Result<(), String> {
+    fn load(&mut self, n: Vec<f64>, values: &Values) -> Result<(), String> {
         let config = Config::from(&VARIABLES.parameters.read(values));
-        let n = input.f64s(SAVED_BODY_LEN + 4)?;
+        if n.len() != SAVED_BODY_LEN + 4 {
+            return Err(format!("the saved F-16 state holds {} numbers where {} were expected", n.len(), SAVED_BODY_LEN + 4));
+        }
         let (body, own) = n.split_at(SAVED_BODY_LEN);
         if own.iter().any(|v| !v.is_finite()) {
             return Err("the saved F-16 state holds a non-finite number".into());

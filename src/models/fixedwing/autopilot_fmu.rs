@@ -3,7 +3,8 @@
 //! trim; out: throttle, elevator, aileron and rudder commands for the F16.fmu inputs.
 
 use super::autopilot::{step, Commands, State};
-use crate::fmi::blob::{Reader, Writer};
+use serde::{Deserialize, Serialize};
+
 use crate::fmi::{Log, Model, ModelInfo, Values};
 use crate::{model_variables, variables};
 
@@ -119,7 +120,17 @@ fn write(values: &mut Values, c: &Commands) {
     VARIABLES.outputs.write(values, &outputs);
 }
 
+/// What an FMU state keeps of the autopilot beyond its variables.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Saved {
+    nz_integral: f64,
+    speed_integral: f64,
+    yaw_rate_lowpass: f64,
+}
+
 impl Model for FixedWingAutopilot {
+    type Saved = Saved;
+
     fn info() -> &'static ModelInfo {
         &INFO
     }
@@ -151,23 +162,27 @@ impl Model for FixedWingAutopilot {
         Ok(())
     }
 
-    fn save(&self, out: &mut Writer) {
-        out.f64s(&[
-            self.state.nz_integral.value,
-            self.state.speed_integral.value,
-            self.state.yaw_rate_lowpass,
-        ]);
+    fn save(&self) -> Saved {
+        Saved {
+            nz_integral: self.state.nz_integral.value,
+            speed_integral: self.state.speed_integral.value,
+            yaw_rate_lowpass: self.state.yaw_rate_lowpass,
+        }
     }
 
-    fn load(&mut self, input: &mut Reader, values: &Values) -> Result<(), String> {
-        let n = input.f64s(3)?;
-        if n.iter().any(|v| !v.is_finite()) {
+    fn load(&mut self, saved: Saved, values: &Values) -> Result<(), String> {
+        let numbers = [
+            saved.nz_integral,
+            saved.speed_integral,
+            saved.yaw_rate_lowpass,
+        ];
+        if numbers.iter().any(|v| !v.is_finite()) {
             return Err("the saved autopilot state holds a non-finite number".into());
         }
         self.gains = Some(VARIABLES.gains.read(values));
-        self.state.nz_integral.value = n[0];
-        self.state.speed_integral.value = n[1];
-        self.state.yaw_rate_lowpass = n[2];
+        self.state.nz_integral.value = saved.nz_integral;
+        self.state.speed_integral.value = saved.speed_integral;
+        self.state.yaw_rate_lowpass = saved.yaw_rate_lowpass;
         Ok(())
     }
 }

@@ -7,7 +7,6 @@ use nalgebra::Vector3;
 
 use super::guidance::{guide, Aircraft};
 use super::path::{Path, PAPER_PATH};
-use crate::fmi::blob::{Reader, Writer};
 use crate::fmi::{Log, Model, ModelInfo, Values};
 use crate::math::attitude::Euler;
 use crate::{model_variables, variables};
@@ -189,6 +188,9 @@ impl FixedWingGuidance {
 }
 
 impl Model for FixedWingGuidance {
+    /// The distance along the path reached so far.
+    type Saved = f64;
+
     fn info() -> &'static ModelInfo {
         &INFO
     }
@@ -225,17 +227,17 @@ impl Model for FixedWingGuidance {
         Ok(())
     }
 
-    fn save(&self, out: &mut Writer) {
-        out.f64(self.progress);
+    fn save(&self) -> f64 {
+        self.progress
     }
 
-    fn load(&mut self, input: &mut Reader, values: &Values) -> Result<(), String> {
-        self.path = load_path(values)?;
-        self.gains = VARIABLES.gains.read(values);
-        self.progress = input.f64()?;
-        if !self.progress.is_finite() {
+    fn load(&mut self, progress: f64, values: &Values) -> Result<(), String> {
+        if !progress.is_finite() {
             return Err("the saved path progress is not finite".into());
         }
+        self.path = load_path(values)?;
+        self.gains = VARIABLES.gains.read(values);
+        self.progress = progress;
         Ok(())
     }
 }

@@ -6,8 +6,9 @@
 //! channel ([`TrueValues`], [`Measured`], [`Lags`], [`Biases`], [`Noises`]), after the
 //! [`Settings`]; so the value reference of kind k of channel c is `2 + k·CHANNELS + c`.
 
+use serde::{Deserialize, Serialize};
+
 use super::{lag, NormalStream};
-use crate::fmi::blob::{Reader, Writer};
 use crate::fmi::declare::{self, Group};
 use crate::fmi::{Log, Model, ModelInfo, Values, Variable};
 use crate::math::attitude::wrap_pi;
@@ -217,11 +218,7 @@ impl Sensors {
                 0.0
             };
             let measured = y + c.bias + noise;
-            *held = if c.wraps {
-                wrap_pi(measured)
-            } else {
-                measured
-            };
+            *held = if c.wraps { wrap_pi(measured) } else { measured };
         }
         self.next_sample = n + 1;
     }
@@ -231,7 +228,18 @@ impl Sensors {
     }
 }
 
+/// What an FMU state keeps of the sensors beyond their variables.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Saved {
+    filtered: [f64; CHANNELS],
+    held: [f64; CHANNELS],
+    next_sample: u64,
+    start_time: f64,
+}
+
 impl Model for Sensors {
+    type Saved = Saved;
+
     fn info() -> &'static ModelInfo {
         &INFO
     }
@@ -281,26 +289,25 @@ impl Model for Sensors {
         Ok(())
     }
 
-    fn save(&self, out: &mut Writer) {
-        out.f64s(&self.filtered);
-        out.f64s(&self.held);
-        out.u64(self.next_sample);
-        out.f64(self.start_time);
+    fn save(&self) -> Saved {
+        Saved {
+            filtered: self.filtered,
+            held: self.held,
+            next_sample: self.next_sample,
+            start_time: self.start_time,
+        }
     }
 
-    fn load(&mut self, input: &mut Reader, values: &Values) -> Result<(), String> {
-        let filtered = input.f64s(CHANNELS)?;
-        let held = input.f64s(CHANNELS)?;
-        let next_sample = input.u64()?;
-        let start_time = input.f64()?;
-        if filtered.iter().chain(&held).any(|v| !v.is_finite()) || !start_time.is_finite() {
+    fn load(&mut self, saved: Saved, values: &Values) -> Result<(), String> {
+        let numbers = saved.filtered.iter().chain(&saved.held);
+        if numbers.chain([&saved.start_time]).any(|v| !v.is_finite()) {
             return Err("the saved sensor state holds a non-finite number".into());
         }
         self.config = Config::from(values);
-        self.filtered.copy_from_slice(&filtered);
-        self.held.copy_from_slice(&held);
-        self.next_sample = next_sample;
-        self.start_time = start_time;
+        self.filtered = saved.filtered;
+        self.held = saved.held;
+        self.next_sample = saved.next_sample;
+        self.start_time = saved.start_time;
         Ok(())
     }
 }
@@ -565,21 +572,19 @@ mod tests {
         let (mut model, mut values) = sensors(&parameters, &[(Channel::Vt, 150.0)]);
         values.set_real(true_vr(Channel::Vt), 160.0);
         run(&mut model, &mut values, 0.0, 37, Channel::Vt);
-        let mut saved = Writer::default();
-        model.save(&mut saved);
-        let bytes = saved.into_bytes();
+        let saved = model.save();
         let t = 37.0 * H;
         let expected = run(&mut model.clone(), &mut values.clone(), t, 50, Channel::Vt);
         let mut restored = Sensors::new();
-        restored.load(&mut Reader::new(&bytes), &values).unwrap();
+        restored.load(saved, &values).unwrap();
         assert_eq!(
             run(&mut restored, &mut values, t, 50, Channel::Vt),
             expected
         );
         assert!(expected.windows(2).all(|w| w[0] != w[1]), "the noise is on");
-        // A cut state is refused.
-        assert!(Sensors::new()
-            .load(&mut Reader::new(&bytes[..bytes.len() - 1]), &values)
-            .is_err());
+        // A state that holds a number that is not finite is refused.
+        let held = std::array::from_fn(|i| if i == 3 { f64::NAN } else { 0.0 });
+        let bad = Saved { held, ..saved };
+        assert!(Sensors::new().load(bad, &values).is_err());
     }
 }

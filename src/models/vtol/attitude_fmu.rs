@@ -5,8 +5,9 @@
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
+use serde::{Deserialize, Serialize};
+
 use super::attitude::{self, step, AxisGains, Commands, Gains, State};
-use crate::fmi::blob::{Reader, Writer};
 use crate::fmi::{Log, Model, ModelInfo, Values};
 use crate::{model_variables, variables};
 
@@ -41,12 +42,12 @@ variables! {
         yaw_integral_gain: f64 = parameter("1/s", 0.5).range(0.0, 1000.0),
         /// Largest deflection each attitude integrator may hold
         attitude_integral_limit: f64 = parameter("rad", 20.0 * DEG).range(0.0, FRAC_PI_2),
-        /// Elevator-equivalent per m/s of body-x airspeed, minus aileron-equivalent per m/s of body-y airspeed, cancelling the inlet momentum drag's moment [rad s/m]; 0.065 for the default DuctedFan in hover, 0: off
-        momentum_drag_compensation: f64 = parameter("", 0.065).range(0.0, 10.0),
+        /// Elevator-equivalent per m/s of body-x airspeed, minus aileron-equivalent per m/s of body-y airspeed, cancelling the inlet momentum drag's moment; 0.065 for the default DuctedFan in hover, 0: off
+        momentum_drag_compensation: f64 = parameter("rad.s/m", 0.065).range(0.0, 10.0),
         /// Elevator-equivalent per rad/s of roll rate, minus aileron-equivalent per rad/s of pitch rate, cancelling the rotor's gyroscopic couple (I_th omega_th over the vane pair's moment per rad); 0.089 for the default DuctedFan in hover, 0: off
         gyro_decoupling: f64 = parameter("s", 0.089).range(0.0, 10.0),
-        /// Minus rudder-equivalent per rad/s2 of rotor acceleration, cancelling the spin-up's reaction torque (I_th over the four vanes' yaw moment per rad) [s2]; 8.9e-5 for the default DuctedFan in hover, 0: off
-        spin_up_compensation: f64 = parameter("", 8.9e-5).range(0.0, 1.0),
+        /// Minus rudder-equivalent per rad/s2 of rotor acceleration, cancelling the spin-up's reaction torque (I_th over the four vanes' yaw moment per rad); 8.9e-5 for the default DuctedFan in hover, 0: off
+        spin_up_compensation: f64 = parameter("s2", 8.9e-5).range(0.0, 1.0),
         /// Time constant of the first-order motor model that estimates the rotor acceleration (the plant's motor_time_constant)
         motor_time_constant: f64 = parameter("s", 0.035).range(1e-4, 10.0),
         /// Climb-rate command per m of altitude error
@@ -57,8 +58,8 @@ variables! {
         descent_rate_max: f64 = parameter("m/s", 2.0).range(0.0, INF),
         /// Vertical acceleration command per m/s of climb-rate error
         climb_rate_gain: f64 = parameter("1/s", 3.0).range(0.0, 1000.0),
-        /// Vertical acceleration per m s of integrated altitude error [1/s3]
-        altitude_integral_gain: f64 = parameter("", 0.5).range(0.0, 1000.0),
+        /// Vertical acceleration per m s of integrated altitude error
+        altitude_integral_gain: f64 = parameter("1/s3", 0.5).range(0.0, 1000.0),
         /// Largest vertical acceleration the altitude integrator may hold
         altitude_integral_limit: f64 = parameter("m/s2", 3.0).range(0.0, INF),
         /// Largest vertical acceleration command, +- (at -g and below the rotor command is zero)
@@ -69,8 +70,8 @@ variables! {
         rotor_speed_min: f64 = parameter("rad/s", 0.0).range(0.0, INF),
         /// Largest rotor speed command (the plant's rotor_speed_max)
         rotor_speed_max: f64 = parameter("rad/s", 1400.0).range(0.0, INF),
-        /// Largest rate of change of the rotor speed command [rad/s2]: the spin-up's reaction torque yaws the body
-        rotor_acceleration_limit: f64 = parameter("", 2000.0).range(1e-6, INF),
+        /// Largest rate of change of the rotor speed command: the spin-up's reaction torque yaws the body
+        rotor_acceleration_limit: f64 = parameter("rad/s2", 2000.0).range(1e-6, INF),
         /// Tilt up to which the rotor speed is raised by 1/sqrt(cos phi cos theta) to hold altitude
         thrust_tilt_limit: f64 = parameter("rad", 45.0 * DEG).range(0.0, 85.0 * DEG),
         /// Gravity, for the thrust feed-forward
@@ -284,7 +285,20 @@ impl VtolAttitude {
     }
 }
 
+/// What an FMU state keeps of the controller beyond its variables.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Saved {
+    roll_integral: f64,
+    pitch_integral: f64,
+    yaw_integral: f64,
+    altitude_integral: f64,
+    rotor_speed_cmd: f64,
+    rotor_speed_estimate: f64,
+}
+
 impl Model for VtolAttitude {
+    type Saved = Saved;
+
     fn info() -> &'static ModelInfo {
         &INFO
     }
@@ -325,31 +339,39 @@ impl Model for VtolAttitude {
         self.update(dt, values)
     }
 
-    fn save(&self, out: &mut Writer) {
+    fn save(&self) -> Saved {
         let s = &self.state;
-        out.f64s(&[
-            s.roll_integral.value,
-            s.pitch_integral.value,
-            s.yaw_integral.value,
-            s.altitude_integral.value,
-            s.rotor_speed_cmd,
-            s.rotor_speed_estimate,
-        ]);
+        Saved {
+            roll_integral: s.roll_integral.value,
+            pitch_integral: s.pitch_integral.value,
+            yaw_integral: s.yaw_integral.value,
+            altitude_integral: s.altitude_integral.value,
+            rotor_speed_cmd: s.rotor_speed_cmd,
+            rotor_speed_estimate: s.rotor_speed_estimate,
+        }
     }
 
-    fn load(&mut self, input: &mut Reader, values: &Values) -> Result<(), String> {
-        let n = input.f64s(6)?;
-        if n.iter().any(|v| !v.is_finite()) {
+    fn load(&mut self, saved: Saved, values: &Values) -> Result<(), String> {
+        let n = saved;
+        let numbers = [
+            n.roll_integral,
+            n.pitch_integral,
+            n.yaw_integral,
+            n.altitude_integral,
+            n.rotor_speed_cmd,
+            n.rotor_speed_estimate,
+        ];
+        if numbers.iter().any(|v| !v.is_finite()) {
             return Err("the saved attitude controller state holds a non-finite number".into());
         }
         self.gains = Some(gains(&VARIABLES.parameters.read(values)));
         let s = &mut self.state;
-        s.roll_integral.value = n[0];
-        s.pitch_integral.value = n[1];
-        s.yaw_integral.value = n[2];
-        s.altitude_integral.value = n[3];
-        s.rotor_speed_cmd = n[4];
-        s.rotor_speed_estimate = n[5];
+        s.roll_integral.value = n.roll_integral;
+        s.pitch_integral.value = n.pitch_integral;
+        s.yaw_integral.value = n.yaw_integral;
+        s.altitude_integral.value = n.altitude_integral;
+        s.rotor_speed_cmd = n.rotor_speed_cmd;
+        s.rotor_speed_estimate = n.rotor_speed_estimate;
         Ok(())
     }
 }
@@ -432,17 +454,14 @@ mod tests {
         for k in 0..50 {
             model.do_step(k as f64 * 0.01, 0.01, &mut values).unwrap();
         }
-        let mut w = Writer::default();
-        model.save(&mut w);
-        let bytes = w.into_bytes();
+        let saved = model.save();
         let mut other = VtolAttitude::new();
-        other.load(&mut Reader::new(&bytes), &values).unwrap();
+        other.load(saved, &values).unwrap();
         assert_eq!(other.state, model.state);
-        assert!(other.load(&mut Reader::new(&bytes[..10]), &values).is_err());
-        let mut w = Writer::default();
-        w.f64s(&[0.0, f64::NAN, 0.0, 0.0, 0.0, 0.0]);
-        assert!(other
-            .load(&mut Reader::new(&w.into_bytes()), &values)
-            .is_err());
+        let bad = Saved {
+            pitch_integral: f64::NAN,
+            ..saved
+        };
+        assert!(other.load(bad, &values).is_err());
     }
 }

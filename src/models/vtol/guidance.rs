@@ -31,6 +31,7 @@
 //!   below the ground and the tilt to zero, so the altitude controller takes the rotor down.
 
 use nalgebra::Vector2;
+use serde::{Deserialize, Serialize};
 
 use crate::math::attitude::wrap_pi;
 use super::mission::{Item, Mission};
@@ -38,8 +39,8 @@ use super::mission::{Item, Mission};
 // The gains and the inputs are declared with the FMU's variables (names, units, defaults).
 pub use super::guidance_fmu::{Gains, Inputs};
 
-/// The guidance's memory.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+/// The guidance's memory (all an FMU state keeps of it beyond its variables).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct State {
     /// Index of the item being flown; the number of items once the mission is complete.
     pub item: usize,

@@ -8,7 +8,6 @@ use nalgebra::Vector2;
 
 use super::guidance::{length, step, Commands, State};
 use super::mission::{Mission, PAPER_SCENARIO};
-use crate::fmi::blob::{Reader, Writer};
 use crate::fmi::{Log, Model, ModelInfo, Values};
 use crate::{model_variables, variables};
 
@@ -50,8 +49,8 @@ variables! {
         velocity_smoothing: f64 = parameter("s", 0.3).range(0.0, 60.0),
         /// Horizontal acceleration command per m/s of velocity error
         velocity_gain: f64 = parameter("1/s", 2.0).range(0.0, 100.0),
-        /// Horizontal acceleration per m of integrated velocity error [1/s2] (takes out wind and drag)
-        velocity_integral_gain: f64 = parameter("", 0.5).range(0.0, 100.0),
+        /// Horizontal acceleration per m of integrated velocity error (takes out wind and drag)
+        velocity_integral_gain: f64 = parameter("1/s2", 0.5).range(0.0, 100.0),
         /// Largest acceleration the velocity integrator may hold
         velocity_integral_limit: f64 = parameter("m/s2", 4.0).range(0.0, INF),
         /// Horizontal acceleration feed-forward per m/s of velocity command (the momentum drag's m_dot/m, about 0.54 1/s in hover)
@@ -203,6 +202,8 @@ impl VtolGuidance {
 }
 
 impl Model for VtolGuidance {
+    type Saved = State;
+
     fn info() -> &'static ModelInfo {
         &INFO
     }
@@ -230,68 +231,42 @@ impl Model for VtolGuidance {
         self.update(time + dt, dt, values)
     }
 
-    fn save(&self, out: &mut Writer) {
-        let s = &self.state;
-        out.u64(s.item as u64);
-        out.bool(s.landed);
-        out.bool(s.descending);
-        out.f64s(&[
+    fn save(&self) -> State {
+        self.state
+    }
+
+    fn load(&mut self, s: State, values: &Values) -> Result<(), String> {
+        let mission = load_mission(values)?;
+        let numbers = [
             s.item_start,
-            s.target.x,
-            s.target.y,
-            s.leg_start.x,
-            s.leg_start.y,
             s.target_h,
             s.h_cmd,
             s.climb_rate,
             s.target_psi,
             s.psi_cmd,
-            s.velocity_integral.x,
-            s.velocity_integral.y,
-            s.velocity_cmd.x,
-            s.velocity_cmd.y,
             s.item_start_h,
             s.home_h,
             s.touchdown_timer,
-        ]);
-    }
-
-    fn load(&mut self, input: &mut Reader, values: &Values) -> Result<(), String> {
-        let mission = load_mission(values)?;
-        let item = input.u64()?;
-        let landed = input.bool()?;
-        let descending = input.bool()?;
-        let n = input.f64s(17)?;
-        if n.iter().any(|v| !v.is_finite()) {
+        ];
+        let vectors = [s.target, s.leg_start, s.velocity_integral, s.velocity_cmd];
+        if numbers
+            .iter()
+            .chain(vectors.iter().flatten())
+            .any(|v| !v.is_finite())
+        {
             return Err("the saved guidance state holds a non-finite number".into());
         }
-        if item > mission.items.len() as u64 {
+        if s.item > mission.items.len() {
             return Err(format!(
-                "the saved mission item {item} is beyond the mission's {} items",
+                "the saved mission item {} is beyond the mission's {} items",
+                s.item,
                 mission.items.len()
             ));
         }
-        if n[8].abs() > PI || n[9].abs() > PI {
+        if s.target_psi.abs() > PI || s.psi_cmd.abs() > PI {
             return Err("the saved heading command is not within +-pi".into());
         }
-        self.state = State {
-            item: item as usize,
-            item_start: n[0],
-            target: Vector2::new(n[1], n[2]),
-            leg_start: Vector2::new(n[3], n[4]),
-            target_h: n[5],
-            h_cmd: n[6],
-            climb_rate: n[7],
-            target_psi: n[8],
-            psi_cmd: n[9],
-            velocity_integral: Vector2::new(n[10], n[11]),
-            velocity_cmd: Vector2::new(n[12], n[13]),
-            item_start_h: n[14],
-            home_h: n[15],
-            touchdown_timer: n[16],
-            descending,
-            landed,
-        };
+        self.state = s;
         self.mission = mission;
         self.gains = Some(VARIABLES.gains.read(values));
         Ok(())
@@ -391,21 +366,19 @@ mod tests {
             model.do_step(k as f64 * 0.01, 0.01, &mut values).unwrap();
         }
         assert_eq!(values.integer(VARIABLES.outputs.vr(Outputs::phase)), 2);
-        let mut w = Writer::default();
-        model.save(&mut w);
-        let bytes = w.into_bytes();
         let mut other = VtolGuidance::new();
-        other.load(&mut Reader::new(&bytes), &values).unwrap();
+        other.load(model.save(), &values).unwrap();
         assert_eq!(other.state, model.state);
-        assert!(other.load(&mut Reader::new(&bytes[..20]), &values).is_err());
-        let mut w = Writer::default();
-        w.u64(9);
-        w.bool(false);
-        w.bool(false);
-        w.f64s(&[0.0; 17]);
-        let e = other
-            .load(&mut Reader::new(&w.into_bytes()), &values)
-            .unwrap_err();
+        let beyond = State {
+            item: 9,
+            ..model.save()
+        };
+        let e = other.load(beyond, &values).unwrap_err();
         assert!(e.contains("beyond"), "{e}");
+        let not_finite = State {
+            velocity_cmd: Vector2::new(0.0, f64::INFINITY),
+            ..model.save()
+        };
+        assert!(other.load(not_finite, &values).is_err());
     }
 }

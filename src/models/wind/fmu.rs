@@ -6,7 +6,6 @@
 use std::f64::consts::TAU;
 
 use super::{Gust, Step, WindField};
-use crate::fmi::blob::{Reader, Writer};
 use crate::fmi::{Log, Model, ModelInfo, Values};
 use crate::{model_variables, variables};
 
@@ -103,6 +102,9 @@ impl Wind {
 }
 
 impl Model for Wind {
+    /// Nothing beyond the parameters, which the values carry.
+    type Saved = ();
+
     fn info() -> &'static ModelInfo {
         &INFO
     }
@@ -124,10 +126,9 @@ impl Model for Wind {
         Ok(())
     }
 
-    /// Nothing beyond the parameters, which the values carry.
-    fn save(&self, _out: &mut Writer) {}
+    fn save(&self) {}
 
-    fn load(&mut self, _input: &mut Reader, values: &Values) -> Result<(), String> {
+    fn load(&mut self, _saved: (), values: &Values) -> Result<(), String> {
         self.field = field(&VARIABLES.parameters.read(values));
         Ok(())
     }
