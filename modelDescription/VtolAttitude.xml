@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VtolAttitude" guid="{ccd63a11-41c3-0b8b-291e-34b9b3f40898}" description="Ducted-fan VTOL attitude and altitude controller (PID): angle errors through body-rate loops to elevator, aileron and rudder equivalents, mixed into four vane commands (eqs. 23-24, pitch and roll first); altitude through climb rate to the rotor speed around hover" version="0.1.0" generationTool="flightfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VtolAttitude" guid="{24b27ce4-981e-dfa5-f561-3fbafaf57826}" description="Ducted-fan VTOL attitude and altitude controller (PID): angle errors through body-rate loops to elevator, aileron and rudder equivalents, mixed into four vane commands (eqs. 23-24, pitch and roll first); altitude through climb rate to the rotor speed around hover" version="0.1.0" generationTool="flightfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VtolAttitude" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -25,6 +25,20 @@
     <Unit name="rad/s">
       <BaseUnit rad="1" s="-1"/>
       <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="1/s3">
+      <BaseUnit s="-3"/>
+    </Unit>
+    <Unit name="s2">
+      <BaseUnit s="2"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit rad="1" s="-2"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad.s/m">
+      <BaseUnit rad="1" s="1" m="-1"/>
+      <DisplayUnit name="deg.s/m" factor="57.29577951308232"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -72,14 +86,14 @@
     <ScalarVariable name="attitude_integral_limit" valueReference="11" description="Largest deflection each attitude integrator may hold" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" min="0" max="1.5707963267948966" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="momentum_drag_compensation" valueReference="12" description="Elevator-equivalent per m/s of body-x airspeed, minus aileron-equivalent per m/s of body-y airspeed, cancelling the inlet momentum drag's moment [rad s/m]; 0.065 for the default DuctedFan in hover, 0: off" causality="parameter" variability="fixed">
-      <Real min="0" max="10" start="0.065"/>
+    <ScalarVariable name="momentum_drag_compensation" valueReference="12" description="Elevator-equivalent per m/s of body-x airspeed, minus aileron-equivalent per m/s of body-y airspeed, cancelling the inlet momentum drag's moment; 0.065 for the default DuctedFan in hover, 0: off" causality="parameter" variability="fixed">
+      <Real unit="rad.s/m" displayUnit="deg.s/m" min="0" max="10" start="0.065"/>
     </ScalarVariable>
     <ScalarVariable name="gyro_decoupling" valueReference="13" description="Elevator-equivalent per rad/s of roll rate, minus aileron-equivalent per rad/s of pitch rate, cancelling the rotor's gyroscopic couple (I_th omega_th over the vane pair's moment per rad); 0.089 for the default DuctedFan in hover, 0: off" causality="parameter" variability="fixed">
       <Real unit="s" min="0" max="10" start="0.089"/>
     </ScalarVariable>
-    <ScalarVariable name="spin_up_compensation" valueReference="14" description="Minus rudder-equivalent per rad/s2 of rotor acceleration, cancelling the spin-up's reaction torque (I_th over the four vanes' yaw moment per rad) [s2]; 8.9e-5 for the default DuctedFan in hover, 0: off" causality="parameter" variability="fixed">
-      <Real min="0" max="1" start="0.000089"/>
+    <ScalarVariable name="spin_up_compensation" valueReference="14" description="Minus rudder-equivalent per rad/s2 of rotor acceleration, cancelling the spin-up's reaction torque (I_th over the four vanes' yaw moment per rad); 8.9e-5 for the default DuctedFan in hover, 0: off" causality="parameter" variability="fixed">
+      <Real unit="s2" min="0" max="1" start="0.000089"/>
     </ScalarVariable>
     <ScalarVariable name="motor_time_constant" valueReference="15" description="Time constant of the first-order motor model that estimates the rotor acceleration (the plant's motor_time_constant)" causality="parameter" variability="fixed">
       <Real unit="s" min="0.0001" max="10" start="0.035"/>
@@ -96,8 +110,8 @@
     <ScalarVariable name="climb_rate_gain" valueReference="19" description="Vertical acceleration command per m/s of climb-rate error" causality="parameter" variability="fixed">
       <Real unit="1/s" min="0" max="1000" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="altitude_integral_gain" valueReference="20" description="Vertical acceleration per m s of integrated altitude error [1/s3]" causality="parameter" variability="fixed">
-      <Real min="0" max="1000" start="0.5"/>
+    <ScalarVariable name="altitude_integral_gain" valueReference="20" description="Vertical acceleration per m s of integrated altitude error" causality="parameter" variability="fixed">
+      <Real unit="1/s3" min="0" max="1000" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="altitude_integral_limit" valueReference="21" description="Largest vertical acceleration the altitude integrator may hold" causality="parameter" variability="fixed">
       <Real unit="m/s2" min="0" start="3"/>
@@ -114,8 +128,8 @@
     <ScalarVariable name="rotor_speed_max" valueReference="25" description="Largest rotor speed command (the plant's rotor_speed_max)" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="deg/s" min="0" start="1400"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_acceleration_limit" valueReference="26" description="Largest rate of change of the rotor speed command [rad/s2]: the spin-up's reaction torque yaws the body" causality="parameter" variability="fixed">
-      <Real min="0.000001" start="2000"/>
+    <ScalarVariable name="rotor_acceleration_limit" valueReference="26" description="Largest rate of change of the rotor speed command: the spin-up's reaction torque yaws the body" causality="parameter" variability="fixed">
+      <Real unit="rad/s2" displayUnit="deg/s2" min="0.000001" start="2000"/>
     </ScalarVariable>
     <ScalarVariable name="thrust_tilt_limit" valueReference="27" description="Tilt up to which the rotor speed is raised by 1/sqrt(cos phi cos theta) to hold altitude" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" min="0" max="1.4835298641951802" start="0.7853981633974483"/>
