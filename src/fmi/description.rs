@@ -1,6 +1,6 @@
 //! What a model declares about itself, and the `modelDescription.xml` written from it.
 //!
-//! Each model lists its variables once, in Rust (see [`crate::model_variables!`]); the XML
+//! Each model lists its variables once, in Rust (see [`super::declare`]); the XML
 //! in the `.fmu`, the GUID and the layer's checks of every get and set all come from that one
 //! list, so the description and the code cannot disagree.
 

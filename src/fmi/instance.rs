@@ -346,7 +346,7 @@ impl<M: Model> Instance<M> {
         self.model = snapshot.model.clone();
     }
 
-    /// The bytes of an FMU state: its [`Payload`] in postcard, in the checked envelope.
+    /// The bytes of an FMU state: its payload in postcard, in the checked envelope.
     pub fn serialize(&self, snapshot: &Snapshot<M>) -> Result<Vec<u8>, String> {
         let payload = Payload {
             mode: snapshot.mode,
