@@ -363,7 +363,11 @@ impl Model for DuctedFan {
     fn load(&mut self, n: Vec<f64>, values: &Values) -> Result<(), String> {
         let config = Config::from(values);
         if n.len() != SAVED_BODY_LEN + 5 {
-            return Err(format!("the saved ducted-fan state holds {} numbers where {} were expected", n.len(), SAVED_BODY_LEN + 5));
+            return Err(format!(
+                "the saved ducted-fan state holds {} numbers where {} were expected",
+                n.len(),
+                SAVED_BODY_LEN + 5
+            ));
         }
         let (body, own) = n.split_at(SAVED_BODY_LEN);
         if own.iter().any(|v| !v.is_finite()) {

@@ -552,7 +552,11 @@ impl Model for F16 {
     fn load(&mut self, n: Vec<f64>, values: &Values) -> Result<(), String> {
         let config = Config::from(&VARIABLES.parameters.read(values));
         if n.len() != SAVED_BODY_LEN + 4 {
-            return Err(format!("the saved F-16 state holds {} numbers where {} were expected", n.len(), SAVED_BODY_LEN + 4));
+            return Err(format!(
+                "the saved F-16 state holds {} numbers where {} were expected",
+                n.len(),
+                SAVED_BODY_LEN + 4
+            ));
         }
         let (body, own) = n.split_at(SAVED_BODY_LEN);
         if own.iter().any(|v| !v.is_finite()) {

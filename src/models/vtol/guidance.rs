@@ -33,8 +33,8 @@
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
-use crate::math::attitude::wrap_pi;
 use super::mission::{Item, Mission};
+use crate::math::attitude::wrap_pi;
 
 // The gains and the inputs are declared with the FMU's variables (names, units, defaults).
 pub use super::guidance_fmu::{Gains, Inputs};
