@@ -418,9 +418,6 @@ macro_rules! __variable_positions {
 /// }
 /// let gains: Gains = VARIABLES.gains.read(values);
 /// ```
-///
-/// The older form, an enum whose variants are the value references with the table as
-/// `VARIABLES`, is kept until the plants are declared in groups too.
 #[macro_export]
 macro_rules! model_variables {
     ($(#[$meta:meta])* $vis:vis const $constant:ident : $name:ident { $($slot:ident : $group:ty),* $(,)? }) => {
@@ -454,23 +451,6 @@ macro_rules! model_variables {
     };
     (@slots $name:ident [$($offset:tt)*] { $($done:tt)* }) => {
         $name { $($done)* }
-    };
-    ($(#[$meta:meta])* $vis:vis enum $name:ident { $($(#[$vmeta:meta])* $var:ident = $def:expr,)* }) => {
-        $(#[$meta])*
-        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-        #[repr(u32)]
-        $vis enum $name { $($(#[$vmeta])* $var,)* }
-
-        impl $name {
-            /// The variables; the value reference of each is its position here.
-            pub const VARIABLES: &'static [$crate::fmi::Variable] = &[$($def,)*];
-        }
-
-        impl From<$name> for u32 {
-            fn from(v: $name) -> u32 {
-                v as u32
-            }
-        }
     };
 }
 

@@ -2,8 +2,8 @@
 //! `docs/interfaces.md`, SI units; rigid body, rotor, vane servos and ground contact integrated
 //! together with RK4 at `solver_step`.
 //!
-//! Units the interface has no unit definition for (kg/m³, m², kg·m², N/m, ...) are stated in
-//! the parameter's description instead.
+//! Every parameter has its unit but the body-drag coefficients, in m^0.7 s^-0.7 (FMI 2.0's
+//! base units take integer exponents only), which their descriptions state.
 
 use std::f64::consts::{FRAC_PI_2, PI};
 

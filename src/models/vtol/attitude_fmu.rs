@@ -352,26 +352,25 @@ impl Model for VtolAttitude {
     }
 
     fn load(&mut self, saved: Saved, values: &Values) -> Result<(), String> {
-        let n = saved;
         let numbers = [
-            n.roll_integral,
-            n.pitch_integral,
-            n.yaw_integral,
-            n.altitude_integral,
-            n.rotor_speed_cmd,
-            n.rotor_speed_estimate,
+            saved.roll_integral,
+            saved.pitch_integral,
+            saved.yaw_integral,
+            saved.altitude_integral,
+            saved.rotor_speed_cmd,
+            saved.rotor_speed_estimate,
         ];
         if numbers.iter().any(|v| !v.is_finite()) {
             return Err("the saved attitude controller state holds a non-finite number".into());
         }
         self.gains = Some(gains(&VARIABLES.parameters.read(values)));
-        let s = &mut self.state;
-        s.roll_integral.value = n.roll_integral;
-        s.pitch_integral.value = n.pitch_integral;
-        s.yaw_integral.value = n.yaw_integral;
-        s.altitude_integral.value = n.altitude_integral;
-        s.rotor_speed_cmd = n.rotor_speed_cmd;
-        s.rotor_speed_estimate = n.rotor_speed_estimate;
+        let state = &mut self.state;
+        state.roll_integral.value = saved.roll_integral;
+        state.pitch_integral.value = saved.pitch_integral;
+        state.yaw_integral.value = saved.yaw_integral;
+        state.altitude_integral.value = saved.altitude_integral;
+        state.rotor_speed_cmd = saved.rotor_speed_cmd;
+        state.rotor_speed_estimate = saved.rotor_speed_estimate;
         Ok(())
     }
 }

@@ -235,20 +235,25 @@ impl Model for VtolGuidance {
         self.state
     }
 
-    fn load(&mut self, s: State, values: &Values) -> Result<(), String> {
+    fn load(&mut self, saved: State, values: &Values) -> Result<(), String> {
         let mission = load_mission(values)?;
         let numbers = [
-            s.item_start,
-            s.target_h,
-            s.h_cmd,
-            s.climb_rate,
-            s.target_psi,
-            s.psi_cmd,
-            s.item_start_h,
-            s.home_h,
-            s.touchdown_timer,
+            saved.item_start,
+            saved.target_h,
+            saved.h_cmd,
+            saved.climb_rate,
+            saved.target_psi,
+            saved.psi_cmd,
+            saved.item_start_h,
+            saved.home_h,
+            saved.touchdown_timer,
         ];
-        let vectors = [s.target, s.leg_start, s.velocity_integral, s.velocity_cmd];
+        let vectors = [
+            saved.target,
+            saved.leg_start,
+            saved.velocity_integral,
+            saved.velocity_cmd,
+        ];
         if numbers
             .iter()
             .chain(vectors.iter().flatten())
@@ -256,17 +261,17 @@ impl Model for VtolGuidance {
         {
             return Err("the saved guidance state holds a non-finite number".into());
         }
-        if s.item > mission.items.len() {
+        if saved.item > mission.items.len() {
             return Err(format!(
                 "the saved mission item {} is beyond the mission's {} items",
-                s.item,
+                saved.item,
                 mission.items.len()
             ));
         }
-        if s.target_psi.abs() > PI || s.psi_cmd.abs() > PI {
+        if saved.target_psi.abs() > PI || saved.psi_cmd.abs() > PI {
             return Err("the saved heading command is not within +-pi".into());
         }
-        self.state = s;
+        self.state = saved;
         self.mission = mission;
         self.gains = Some(VARIABLES.gains.read(values));
         Ok(())
