@@ -19,7 +19,6 @@ fn trimmed() -> (F16, Values) {
         elevator_cmd: trim.trim_elevator,
         aileron_cmd: trim.trim_aileron,
         rudder_cmd: trim.trim_rudder,
-        ..VARIABLES.inputs.read(&values)
     };
     VARIABLES.inputs.write(&mut values, &inputs);
     (f16, values)

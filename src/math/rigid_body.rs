@@ -14,7 +14,7 @@ use std::ops::{Add, Mul};
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 
 use super::attitude::{quaternion_rate, Euler};
-use super::rk4::{rk4_step, OdeState};
+use super::rk4::{rk4_step, substeps, OdeState};
 use crate::variables;
 
 /// Position, velocity, attitude and rates of the body.
@@ -286,6 +286,18 @@ pub fn air_angle_rates(v_air: &Vector3<f64>, v_air_dot: &Vector3<f64>) -> (f64, 
 }
 
 variables! {
+    /// The wind every plant flies in: the velocity of the air mass over the ground, NED (taken
+    /// constant over a communication step).
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct WindInput {
+        /// Velocity of the air mass over the ground, north (a wind from the north is negative)
+        wind_n: f64 = input("m/s", 0.0),
+        /// Velocity of the air mass over the ground, east
+        wind_e: f64 = input("m/s", 0.0),
+        /// Velocity of the air mass over the ground, down
+        wind_d: f64 = input("m/s", 0.0),
+    }
+
     /// The outputs of every plant's rigid body, declared once and placed in each plant's
     /// variables.
     #[derive(Clone, Copy, Debug, PartialEq)]
@@ -333,6 +345,13 @@ variables! {
         /// Specific force at the c.g., body z (accelerometer; -g in steady level flight, in
         /// hover and at rest on the ground)
         az: f64 = output("m/s2"),
+    }
+}
+
+impl WindInput {
+    /// The wind as a NED vector, m/s.
+    pub fn ned(&self) -> Vector3<f64> {
+        Vector3::new(self.wind_n, self.wind_e, self.wind_d)
     }
 }
 
@@ -433,6 +452,27 @@ impl<S: PlantState> Integrated<S> {
         body.attitude = UnitQuaternion::from_quaternion(x.quaternion);
         x.quaternion = *body.attitude.quaternion();
         x
+    }
+
+    /// The state after integrating from `time` over a communication step `step`, in equal RK4
+    /// steps no longer than `solver_step` (so that it ends exactly on the communication point),
+    /// each state passed by `check`; the first it refuses is the error, with its time.
+    #[inline]
+    pub fn advanced(
+        &self,
+        time: f64,
+        step: f64,
+        solver_step: f64,
+        f: impl Fn(&S) -> S::Rates,
+        check: impl Fn(&Self) -> Result<(), String>,
+    ) -> Result<Self, String> {
+        let (n, h) = substeps(step, solver_step);
+        let mut x = *self;
+        for i in 0..n {
+            x = x.step(h, &f);
+            check(&x).map_err(|m| format!("at t = {:.6} s: {m}", time + (i + 1) as f64 * h))?;
+        }
+        Ok(x)
     }
 
     /// Whether the state, as integrated, is finite.

@@ -15,8 +15,9 @@ use super::trim::{self, HoverRequest};
 use crate::fmi::log::Severity;
 use crate::fmi::{Log, Model, ModelInfo, Values};
 use crate::math::attitude::Euler;
-use crate::math::rigid_body::{self, Integrated, RigidBody, RigidBodyOutputs, SAVED_BODY_LEN};
-use crate::math::rk4::substeps;
+use crate::math::rigid_body::{
+    self, Integrated, RigidBody, RigidBodyOutputs, WindInput, SAVED_BODY_LEN,
+};
 use crate::{model_variables, variables};
 
 const INF: f64 = f64::INFINITY;
@@ -64,7 +65,7 @@ variables! {
         solver_step: f64 = parameter("s", 0.001).range(1e-5, 0.01),
     }
 
-    /// The commands and the wind, held over a communication step.
+    /// The commands, held over a communication step.
     #[derive(Clone, Copy, Debug, PartialEq)]
     pub struct Inputs {
         /// Command of control vane 1 (at +y, lift +x), saturated by its servo
@@ -77,12 +78,6 @@ variables! {
         vane4_cmd: f64 = input("rad", 0.0),
         /// Rotor speed command, saturated to 0..rotor_speed_max
         rotor_speed_cmd: f64 = input("rad/s", 0.0),
-        /// Velocity of the air mass over the ground, north (a wind from the north is negative)
-        wind_n: f64 = input("m/s", 0.0),
-        /// Velocity of the air mass over the ground, east
-        wind_e: f64 = input("m/s", 0.0),
-        /// Velocity of the air mass over the ground, down
-        wind_d: f64 = input("m/s", 0.0),
     }
 
     /// What the ducted fan computes beside its rigid body's outputs.
@@ -122,6 +117,7 @@ model_variables! {
         ground: Ground,
         initialization: Initialization,
         inputs: Inputs,
+        wind: WindInput,
         body: RigidBodyOutputs,
         outputs: Outputs,
         trim: TrimOutputs,
@@ -154,16 +150,13 @@ impl Config {
 }
 
 impl Commands {
-    fn from(u: &Inputs) -> Self {
+    fn read(values: &Values) -> Self {
+        let u = VARIABLES.inputs.read(values);
         Commands {
             vanes: Vector4::new(u.vane1_cmd, u.vane2_cmd, u.vane3_cmd, u.vane4_cmd),
             rotor_speed: u.rotor_speed_cmd,
-            wind_ned: Vector3::new(u.wind_n, u.wind_e, u.wind_d),
+            wind_ned: VARIABLES.wind.read(values).ned(),
         }
-    }
-
-    fn read(values: &Values) -> Self {
-        Commands::from(&VARIABLES.inputs.read(values))
     }
 }
 
@@ -282,15 +275,14 @@ impl DuctedFan {
     /// steps no longer than `solver_step`; on `Err` the state is unchanged.
     pub fn advance(&mut self, time: f64, step: f64, values: &Values) -> Result<(), String> {
         let u = Commands::read(values);
-        let (n, h) = substeps(step, self.config.solver_step);
         let plant = &self.config.plant;
-        let mut x = self.state;
-        for i in 0..n {
-            x = x.step(h, |x| dynamics::evaluate(x, &u, plant).derivative);
-            self.check(&x)
-                .map_err(|m| format!("at t = {:.6} s: {m}", time + (i + 1) as f64 * h))?;
-        }
-        self.state = x;
+        self.state = self.state.advanced(
+            time,
+            step,
+            self.config.solver_step,
+            |x| dynamics::evaluate(x, &u, plant).derivative,
+            |x| self.check(x),
+        )?;
         Ok(())
     }
 }
@@ -318,7 +310,7 @@ impl Model for DuctedFan {
         let config = Config::from(values);
         let i = VARIABLES.initialization.read(values);
         let inputs = VARIABLES.inputs.read(values);
-        let u = Commands::from(&inputs);
+        let u = Commands::read(values);
         let p = &config.plant.params;
         if i.rotor_speed_0 > p.rotor_speed_max {
             return Err(format!(

@@ -13,9 +13,8 @@ use crate::math::attitude::Euler;
 use crate::math::control::Servo;
 use crate::math::rigid_body::{
     self, body_velocity, Integrated, PlantState, RigidBody, RigidBodyOutputs, RigidBodyRates,
-    SAVED_BODY_LEN,
+    WindInput, SAVED_BODY_LEN,
 };
-use crate::math::rk4::substeps;
 use crate::{model_variables, variables};
 
 const DEG: f64 = PI / 180.0;
@@ -95,7 +94,7 @@ variables! {
         solver_step: f64 = parameter("s", 0.005).range(1e-5, 0.05),
     }
 
-    /// The commands and the wind, held over a communication step.
+    /// The commands, held over a communication step.
     #[derive(Clone, Copy, Debug, PartialEq)]
     pub struct Inputs {
         /// Throttle command, 0..1 (saturated to 0..1)
@@ -106,12 +105,6 @@ variables! {
         aileron_cmd: f64 = input("rad", 0.0),
         /// Rudder command, + yaw left (saturated by the servo)
         rudder_cmd: f64 = input("rad", 0.0),
-        /// Velocity of the air mass over the ground, north (a wind from the north is negative)
-        wind_n: f64 = input("m/s", 0.0),
-        /// Velocity of the air mass over the ground, east
-        wind_e: f64 = input("m/s", 0.0),
-        /// Velocity of the air mass over the ground, down
-        wind_d: f64 = input("m/s", 0.0),
     }
 
     /// What the F-16 computes beside its rigid body's outputs.
@@ -155,6 +148,7 @@ model_variables! {
     pub const VARIABLES: Variables {
         parameters: Parameters,
         inputs: Inputs,
+        wind: WindInput,
         body: RigidBodyOutputs,
         outputs: Outputs,
         trim: TrimOutputs,
@@ -313,17 +307,14 @@ impl Config {
 }
 
 impl Commands {
-    fn from(u: &Inputs) -> Self {
+    fn read(values: &Values) -> Self {
+        let u = VARIABLES.inputs.read(values);
         Commands {
             // Saturated here, at the boundary: the book model itself does not clamp.
             throttle: u.throttle_cmd.clamp(0.0, 1.0),
             surfaces: Vector3::new(u.elevator_cmd, u.aileron_cmd, u.rudder_cmd),
-            wind_ned: Vector3::new(u.wind_n, u.wind_e, u.wind_d),
+            wind_ned: VARIABLES.wind.read(values).ned(),
         }
-    }
-
-    fn read(values: &Values) -> Self {
-        Commands::from(&VARIABLES.inputs.read(values))
     }
 }
 
@@ -468,14 +459,13 @@ impl F16 {
     /// steps no longer than `solver_step`; on `Err` the state is unchanged.
     pub fn advance(&mut self, time: f64, step: f64, values: &Values) -> Result<(), String> {
         let inputs = Commands::read(values);
-        let (n, h) = substeps(step, self.config.solver_step);
-        let mut x = self.state;
-        for i in 0..n {
-            x = x.step(h, |x| self.config.derivative(x, &inputs));
-            self.check(&x, &inputs.wind_ned)
-                .map_err(|m| format!("at t = {:.6} s: {m}", time + (i + 1) as f64 * h))?;
-        }
-        self.state = x;
+        self.state = self.state.advanced(
+            time,
+            step,
+            self.config.solver_step,
+            |x| self.config.derivative(x, &inputs),
+            |x| self.check(x, &inputs.wind_ned),
+        )?;
         Ok(())
     }
 }
@@ -505,7 +495,7 @@ impl Model for F16 {
         let p = VARIABLES.parameters.read(values);
         let u = VARIABLES.inputs.read(values);
         let config = Config::from(&p);
-        let inputs = Commands::from(&u);
+        let inputs = Commands::read(values);
         let (airframe, trim) = if p.trim_mode == 0 {
             let controls = Controls {
                 throttle: u.throttle_cmd,
