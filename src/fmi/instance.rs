@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::description::Causality;
+use super::description::{Causality, Variable};
 use super::ffi::*;
 use super::log::{Log, Severity};
 use super::model::Model;
@@ -188,7 +188,10 @@ impl<M: Model> Instance<M> {
         }
         let mut model = self.model.clone();
         let mut values = self.values.clone();
-        match model.initialize(self.time, &mut values, &self.log) {
+        let result = model
+            .initialize(self.time, &mut values, &self.log)
+            .and_then(|()| finite_outputs::<M>(&values));
+        match result {
             Ok(()) => {
                 self.model = model;
                 self.values = values;
@@ -315,7 +318,11 @@ impl<M: Model> Instance<M> {
                 ),
             ));
         }
-        match self.model.do_step(current, step, &mut self.values) {
+        let result = self
+            .model
+            .do_step(current, step, &mut self.values)
+            .and_then(|()| finite_outputs::<M>(&self.values));
+        match result {
             Ok(()) => {
                 self.time = current + step;
                 Ok(())
@@ -410,6 +417,29 @@ impl<M: Model> Instance<M> {
             dirty: p.dirty,
             model,
         })
+    }
+}
+
+/// Refuses computed values that are not finite, naming the first: results that make no sense
+/// (parameters or inputs beyond any flight's range) are never passed on as numbers.
+fn finite_outputs<M: Model>(values: &Values) -> Result<(), String> {
+    let computed = |v: &Variable| {
+        matches!(
+            v.causality,
+            Causality::Output | Causality::CalculatedParameter | Causality::Local
+        )
+    };
+    match M::info()
+        .variables
+        .iter()
+        .zip(values.items())
+        .find(|(v, value)| matches!(value, Value::Real(r) if !r.is_finite()) && computed(v))
+    {
+        Some((v, Value::Real(r))) => Err(format!(
+            "the output {} = {r} is not finite (parameters or inputs out of any flight's range)",
+            v.name
+        )),
+        _ => Ok(()),
     }
 }
 

@@ -466,7 +466,7 @@ impl<S: PlantState> Integrated<S> {
         f: impl Fn(&S) -> S::Rates,
         check: impl Fn(&Self) -> Result<(), String>,
     ) -> Result<Self, String> {
-        let (n, h) = substeps(step, solver_step);
+        let (n, h) = substeps(step, solver_step)?;
         let mut x = *self;
         for i in 0..n {
             x = x.step(h, &f);

@@ -20,11 +20,22 @@ pub fn rk4_step<S: OdeState>(x: &S, h: f64, f: impl Fn(&S) -> S::Derivative) -> 
     x.advanced(&((k1 + (k2 + k3) * 2.0 + k4) * (1.0 / 6.0)), h)
 }
 
+/// The most solver steps one communication step may take: about a second of computing for
+/// either plant. A longer communication step is refused, not left running for hours (a step
+/// of 1e9 s would otherwise take days).
+pub const MAX_SUBSTEPS: usize = 1_000_000;
+
 /// Splits a communication step into `n` equal solver steps no longer than `max_step`, so
-/// that the step ends exactly at the communication point.
-pub fn substeps(step: f64, max_step: f64) -> (usize, f64) {
-    let n = ((step / max_step) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
-    (n, step / n as f64)
+/// that the step ends exactly at the communication point; refuses more than [`MAX_SUBSTEPS`].
+pub fn substeps(step: f64, max_step: f64) -> Result<(usize, f64), String> {
+    let n = ((step / max_step) * (1.0 - 1e-12)).ceil().max(1.0);
+    if n > MAX_SUBSTEPS as f64 {
+        return Err(format!(
+            "a communication step of {step} s takes {n:.3e} solver steps of solver_step = {max_step} s; one step takes at most {MAX_SUBSTEPS} (communication steps up to {} s): use shorter communication steps",
+            MAX_SUBSTEPS as f64 * max_step
+        ));
+    }
+    Ok((n as usize, step / n))
 }
 
 #[cfg(test)]
@@ -59,11 +70,22 @@ mod tests {
 
     #[test]
     fn substeps_end_exactly_on_the_communication_point() {
-        assert_eq!(substeps(0.01, 0.01), (1, 0.01));
-        assert_eq!(substeps(0.1, 0.01).0, 10);
-        let (n, h) = substeps(0.025, 0.01);
+        assert_eq!(substeps(0.01, 0.01), Ok((1, 0.01)));
+        assert_eq!(substeps(0.1, 0.01).unwrap().0, 10);
+        let (n, h) = substeps(0.025, 0.01).unwrap();
         assert_eq!(n, 3);
         assert!((h * n as f64 - 0.025).abs() < 1e-15);
-        assert_eq!(substeps(0.001, 0.01), (1, 0.001));
+        assert_eq!(substeps(0.001, 0.01), Ok((1, 0.001)));
+    }
+
+    #[test]
+    fn a_step_of_more_than_a_million_solver_steps_is_refused_with_the_longest_allowed() {
+        assert_eq!(substeps(1e4, 0.01).unwrap().0, MAX_SUBSTEPS);
+        let err = substeps(1e4 + 1.0, 0.01).unwrap_err();
+        assert!(
+            err.contains("10001 s") && err.contains("up to 10000 s"),
+            "{err}"
+        );
+        assert!(substeps(1e300, 0.01).is_err());
     }
 }

@@ -11,11 +11,14 @@
 //! - `cross`: only the FMU tests against the win64 and aarch64-linux binaries of `dist/`.
 //! - `bench`: the benchmarks, printing time per RK4 step and per fmi2DoStep.
 //! - `run SYSTEM.ssp [options]`: the co-simulation runner (`python -m flightfmu.runner`).
+//! - `fuzz [--seconds N] [--target NAME] [--update-corpus]`: the fuzz targets of `fuzz/`
+//!   (nightly, cargo-fuzz), N seconds each; fails on any crash, printing the input (`fuzz.rs`).
 //! - `descriptions`, `references`: rewrite the checked-in `modelDescription/<id>.xml` and
 //!   `modelDescription/<id>_ref.csv` from the build (see `reference.rs`).
 
 mod cross;
 mod documentation;
+mod fuzz;
 mod package;
 mod python;
 mod reference;
@@ -37,10 +40,11 @@ fn main() -> ExitCode {
             .current_dir(&root)
             .args(["bench", "--bench", "f16"])),
         Some("run") => simulate(&root, &args[1..]),
+        Some("fuzz") => fuzz::fuzz(&root, &args[1..]),
         Some("descriptions") => reference::descriptions(&root),
         Some("references") => reference::results(&root),
         _ => {
-            eprintln!("usage: cargo xtask <dist | demo | test | cross | bench | run SYSTEM.ssp [runner options] | descriptions | references>");
+            eprintln!("usage: cargo xtask <dist | demo | test | cross | bench | run SYSTEM.ssp [runner options] | fuzz [--seconds N] | descriptions | references>");
             return ExitCode::from(2);
         }
     };

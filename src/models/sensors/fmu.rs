@@ -139,6 +139,9 @@ pub static INFO: ModelInfo = ModelInfo::new(
 /// A sample instant this little (in sample periods) after a communication point counts as
 /// reached at it, so that rounding in `t0 + k·h` does not move a sample by a whole step.
 const SAMPLE_TOLERANCE: f64 = 1e-6;
+/// Sample indices are counted exactly up to 2^53 (what an f64 time can tell apart); a step
+/// past that is refused rather than wrapped.
+const MAX_SAMPLE: u64 = 1 << 53;
 
 /// One channel's fixed parameters.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -268,6 +271,17 @@ impl Model for Sensors {
         let u = true_values(values);
         let end = time + step;
         let period = self.config.sample_period;
+        let last_countable = if period > 0.0 {
+            ((end - self.start_time) / period).floor()
+        } else {
+            self.next_sample as f64
+        };
+        if last_countable >= MAX_SAMPLE as f64 {
+            return Err(format!(
+                "t = {end} s is beyond the {MAX_SAMPLE} samples this FMU can count from the start time {} s (sample_period = {period} s)",
+                self.start_time
+            ));
+        }
         if period <= 0.0 {
             self.advance(&u, step);
             self.sample(self.next_sample);
@@ -302,6 +316,12 @@ impl Model for Sensors {
         let numbers = saved.filtered.iter().chain(&saved.held);
         if numbers.chain([&saved.start_time]).any(|v| !v.is_finite()) {
             return Err("the saved sensor state holds a non-finite number".into());
+        }
+        if saved.next_sample > MAX_SAMPLE {
+            return Err(format!(
+                "the saved sample index {} is beyond {MAX_SAMPLE}",
+                saved.next_sample
+            ));
         }
         self.config = Config::from(values);
         self.filtered = saved.filtered;
