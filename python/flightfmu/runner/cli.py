@@ -8,7 +8,6 @@ import warnings
 
 from .errors import RunError, RunWarning
 from .master import ALGORITHMS
-from .recorder import write_csv
 from .simulation import run
 
 
@@ -33,7 +32,7 @@ def main(argv: list[str] | None = None) -> int:
         warnings.simplefilter("always", RunWarning)  # the runner reports each message once
         try:
             rows, error = run(args.ssp, stop=args.stop, step=args.step, algorithm=args.algorithm, overrides=args.set,
-                              record=record, start=args.start, progress=not args.quiet), None
+                              record=record, start=args.start, progress=not args.quiet, out=args.out), None
         except RunError as e:
             rows, error = None, e
     for w in caught:
@@ -46,11 +45,9 @@ def main(argv: list[str] | None = None) -> int:
         if error.results is None:
             return 2
         if args.out and len(error.results):
-            write_csv(error.results, args.out)
             print(f"the {len(error.results)} rows computed before the error are in {args.out}", file=sys.stderr)
         return 1
     if args.out:
-        write_csv(rows, args.out)
         if not args.quiet:
             print(f"{len(rows)} rows, {len(rows.dtype.names) - 1} variables -> {args.out}", file=sys.stderr)
     return 0

@@ -1,10 +1,22 @@
 """One FMU instance of a system: its model description, its logger's messages, typed gets and
-sets, and every FMI call turned into a RunError (failure) or RunWarning (fmi2Warning)."""
+sets, and every FMI call turned into a RunError (failure) or RunWarning (fmi2Warning).
+
+Logging. Every instance is instantiated with ``loggingOn``, because some FMUs (pythonfmu's, for
+one) log the reason of a failure only then; the runner does its own filtering: messages with
+status fmi2Warning, fmi2Discard, fmi2Error or fmi2Fatal are what a failure's RunError shows (or
+a RunWarning, for a warning in a call that succeeds); fmi2OK messages (debug categories: events,
+traces) are shown only when a failure came with nothing else. The last ``KEPT_MESSAGES``
+messages are kept, so a long run's memory stays flat.
+
+After an FMU returns fmi2Fatal nothing more is called on it, not even ``fmi2FreeInstance``
+(FMI 2.0 allows no further call): its library stays loaded until the process ends.
+"""
 
 from __future__ import annotations
 
 import os
 import warnings
+from collections import deque
 from typing import Any
 
 import numpy as np
@@ -16,6 +28,8 @@ from .errors import RunError, RunWarning, with_article
 from .ssd import ComponentSpec, parse_value
 
 STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
+FATAL = 4
+KEPT_MESSAGES = 200
 
 
 class Component:
@@ -24,17 +38,22 @@ class Component:
     def __init__(self, spec: ComponentSpec, unzip_dir: str):
         self.name = spec.name
         if not os.path.isfile(spec.source):
-            raise RunError(f"component {self.name}: {spec.source} does not exist")
+            raise RunError(f"component {self.name}: its FMU {spec.uri or spec.source} (the source the SSD names) "
+                           "does not exist")
         try:
             self.md = read_model_description(spec.source, validate=False)
         except Exception as e:
-            raise RunError(f"component {self.name}: cannot read the model description of {spec.source}: {e}") from None
+            raise RunError(f"component {self.name}: cannot read the model description of {spec.uri or spec.source}: "
+                           f"{e}") from None
         if not (self.md.fmiVersion or "").startswith("2.") or self.md.coSimulation is None:
             raise RunError(f"component {self.name}: {os.path.basename(spec.source)} is FMI {self.md.fmiVersion}"
                            f"{'' if self.md.coSimulation else ' without Co-Simulation'}; the runner runs FMI 2.0 Co-Simulation FMUs")
         self.variables = {v.name: v for v in self.md.modelVariables}
         self.units = {u.name: u for u in self.md.unitDefinitions}
-        self.messages: list[str] = []
+        # The latest messages the FMU logged, each (serial number, status, text).
+        self.messages: deque[tuple[int, int, str]] = deque(maxlen=KEPT_MESSAGES)
+        self.logged = 0  # how many messages the FMU logged in all
+        self.fatal = False  # the FMU returned fmi2Fatal: nothing more may be called on it
         self.new_warnings: list[str] = []  # fmi2Warning messages not yet reported
         self.warned: dict[str, int] = {}  # every fmi2Warning message reported: how often it came
         self.unzip_dir = extract(spec.source, unzip_dir)
@@ -55,24 +74,30 @@ class Component:
     def log(self, status: int, category: bytes | None, message: bytes | None):
         text = message.decode("utf-8", "replace") if message else ""
         label = STATUS[status] if 0 <= status < len(STATUS) else str(status)
-        self.messages.append(f"[{label}] {category.decode('utf-8', 'replace') if category else ''}: {text}")
+        self.messages.append((self.logged, status,
+                              f"[{label}] {category.decode('utf-8', 'replace') if category else ''}: {text}"))
+        self.logged += 1
         if status == 1:  # fmi2Warning
             self.new_warnings.append(text)
 
     def instantiate(self, callbacks: fmi2CallbackFunctions):
         self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzip_dir,
                              modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=self.name)
-        self.call("fmi2Instantiate", lambda: self.fmu.instantiate(callbacks=callbacks))
+        # Logging on, so that every FMU explains its failures; the runner filters (see above).
+        self.call("fmi2Instantiate", lambda: self.fmu.instantiate(callbacks=callbacks, loggingOn=True))
 
     def call(self, function: str, f):
         """Calls the FMU; a failure becomes a RunError with what the FMU logged, a warning it
-        logged during a call that succeeds a RunWarning."""
-        before = len(self.messages)
+        logged during a call that succeeds a RunWarning. After fmi2Fatal, nothing is called."""
+        if self.fatal:
+            raise RunError(f"{self.name}: {function} not called: the FMU returned fmi2Fatal before")
+        before = self.logged
         self.new_warnings.clear()
         try:
             result = f()
         except FMICallException as e:
             self.new_warnings.clear()  # they are in the error's text
+            self.fatal = e.status == FATAL
             status = STATUS[e.status] if 0 <= e.status < len(STATUS) else str(e.status)
             raise self.error(f"{function} returned {status}", before) from None
         except Exception as e:
@@ -97,7 +122,10 @@ class Component:
                 warnings.warn(RunWarning(f"{self.name}: {text} (fmi2Warning, {count} times in all)"))
 
     def error(self, what: str, since: int = 0) -> RunError:
-        logged = [m for m in self.messages[since:] if not m.startswith("[OK]")] or self.messages[since:]
+        """A RunError for `what`, with the messages logged since serial number `since`: those of
+        status fmi2Warning and above, or, when there are none, the debug ones."""
+        recent = [(status, text) for serial, status, text in self.messages if serial >= since]
+        logged = [text for status, text in recent if status != 0] or [text for _, text in recent[-20:]]
         text = f"{self.name}: {what} at t = {self.time:.6g} s"
         if logged:
             text += "; the FMU logged:\n  " + "\n  ".join(logged)
@@ -130,6 +158,9 @@ class Component:
 
     def free(self):
         if self.fmu is None:
+            return
+        if self.fatal:
+            self.fmu = None  # FMI 2.0 allows no call after fmi2Fatal, not even fmi2FreeInstance
             return
         try:
             if self.fmu.component is not None:

@@ -6,8 +6,12 @@ connection to itself makes no edge); among the components that are ready, the on
 the SSD goes first. When none is ready, the remaining components hold a cycle, and it is
 broken at the first remaining component in the SSD that lies on a cycle of the remaining
 components (it is reachable from itself along their edges; a component merely fed by a cycle
-is not): it goes next, and its inputs from components after it get their values from the
-previous communication point.
+is not) that can break it: it goes next, and its inputs from components after it get their
+values from the previous communication point. A component can break a cycle when none of its
+outputs that feed the cycle depends directly on an input the cycle drives (its model
+structure's ``dependencies``; an output that declares none depends on every input). A cycle in
+which no component can break it is an algebraic loop the runner cannot order: a RunError
+naming its components and connections, before any FMU is called.
 
 Setup, for every component: ``fmi2Instantiate``, ``fmi2SetupExperiment(start, stop)``, then
 the values of its parameters: the SSD's bindings (those of the component, then those of the
@@ -68,7 +72,7 @@ import os
 import warnings
 from ctypes import byref
 from dataclasses import dataclass
-from typing import Any, Iterable
+from typing import Any, Callable, Iterable
 
 from fmpy.fmi2 import (calloc, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions,
                        fmi2CallbackLoggerTYPE, free)
@@ -107,10 +111,12 @@ class Link:
         return x
 
 
-def signal_flow_order(names: list[str], edges: Iterable[tuple[str, str]]) -> list[str]:
+def signal_flow_order(names: list[str], edges: Iterable[tuple[str, str]],
+                      can_break: Callable[[str, set[str]], bool] | None = None) -> list[str]:
     """A topological order of `names` under `edges` (source, target); ties are resolved by the
     order of `names`, and a cycle is broken at the first remaining name that lies on a cycle of
-    the remaining names (see the module's docstring)."""
+    the remaining names and, by `can_break(name, the names on its cycles)`, can break it (see
+    the module's docstring). Raises RunError when no name on a remaining cycle can."""
     preds: dict[str, set] = {n: set() for n in names}
     succs: dict[str, set] = {n: set() for n in names}
     for a, b in edges:
@@ -130,6 +136,20 @@ def signal_flow_order(names: list[str], edges: Iterable[tuple[str, str]]) -> lis
                 stack.extend(x for x in succs[m] if x not in done and x not in seen)
         return False
 
+    def reachable(n: str, done: set, step: dict[str, set]) -> set:
+        seen, stack = set(), [n]
+        while stack:
+            m = stack.pop()
+            for x in step[m]:
+                if x not in done and x not in seen:
+                    seen.add(x)
+                    stack.append(x)
+        return seen
+
+    def cycle_of(n: str, done: set) -> set:
+        """The names on a cycle with `n` among those not yet `done`, `n` included."""
+        return (reachable(n, done, succs) & reachable(n, done, preds)) | {n}
+
     order, done = [], set()
     while len(order) < len(names):
         ready = [n for n in names if n not in done and preds[n] <= done]
@@ -137,8 +157,19 @@ def signal_flow_order(names: list[str], edges: Iterable[tuple[str, str]]) -> lis
             n = ready[0]
         else:
             # Every remaining name has a remaining predecessor, so a cycle remains: break it at
-            # the first name on one (not at a name only downstream of it).
-            n = next(n for n in names if n not in done and on_cycle(n, done))
+            # the first name on one (not at a name only downstream of it) that can break it.
+            on_cycles = [n for n in names if n not in done and on_cycle(n, done)]
+            if can_break is None:
+                n = on_cycles[0]
+            else:
+                cycles = {n: cycle_of(n, done) for n in on_cycles}
+                n = next((n for n in on_cycles if can_break(n, cycles[n])), None)
+                if n is None:
+                    members = cycles[on_cycles[0]]
+                    raise RunError(f"the cycle of {', '.join(m for m in names if m in members)} has no component that "
+                                   "can break it: each one's outputs on the cycle depend directly on its inputs from "
+                                   "the cycle (the model structures' dependencies), an algebraic loop the runner "
+                                   "cannot order")
         order.append(n)
         done.add(n)
     return order
@@ -156,7 +187,7 @@ class Master:
         for c in spec.connections:
             self._link(c, driven)
         self.order = [self.components[n] for n in signal_flow_order(
-            list(self.components), ((c.start[0], c.end[0]) for c in spec.connections))]
+            list(self.components), ((c.start[0], c.end[0]) for c in spec.connections), self.can_break)]
         # The outputs of each component, read after every step (what links and rows use).
         self.read: dict[str, dict[str, list]] = {}
         for name, comp in self.components.items():
@@ -171,6 +202,27 @@ class Master:
             self.read[name] = by_type
         # The latest value of each variable read, by (base type, value reference).
         self.latest: dict[str, dict[tuple[str, int], Any]] = {n: {} for n in self.components}
+
+    def can_break(self, name: str, cycle: set[str]) -> bool:
+        """Whether component `name` can go first on a cycle of the components `cycle`: none of
+        its outputs that feed them depends directly on one of its inputs they drive."""
+        comp = self.components[name]
+        driven = {(link.kind, link.target_vr) for link in self.links[name]
+                  if link.source.name in cycle and link.source is not comp}
+        if not driven:
+            return True
+        feeding = {(link.kind, link.source_vr) for target in cycle - {name} for link in self.links[target]
+                   if link.source is comp}
+        dependencies = {(base_type(u.variable), u.variable.valueReference): u.dependencies for u in comp.md.outputs}
+        for output in feeding:
+            if output not in dependencies:
+                continue  # a parameter or calculated parameter: no input reaches it
+            depends_on = dependencies[output]
+            if depends_on is None:  # none declared: every input
+                return False
+            if any((base_type(v), v.valueReference) in driven for v in depends_on):
+                return False
+        return True
 
     def _link(self, c: Connection, driven: dict):
         what = f"connection {c.start[0]}.{c.start[1]} -> {c.end[0]}.{c.end[1]}"

@@ -4,6 +4,7 @@ output by default), as a numpy structured array, and as CSV."""
 from __future__ import annotations
 
 import csv
+import os
 from typing import Any, Iterable
 
 import numpy as np
@@ -76,10 +77,13 @@ class Recorder:
 
 def write_csv(rows: np.ndarray, path: str):
     """`rows` as CSV: a header line, then one line per communication point; Reals with 17
-    significant digits (they read back bit for bit), Booleans as 0/1."""
-    with open(path, "w", newline="") as f:
+    significant digits (they read back bit for bit), Booleans as 0/1. Written beside `path`
+    and then renamed, so that `path` is never half-written."""
+    partial = f"{path}.part"
+    with open(partial, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(rows.dtype.names)
         kinds = [rows.dtype[name].kind for name in rows.dtype.names]
         for row in rows.tolist():
             w.writerow([repr(x) if k == "f" else int(x) for x, k in zip(row, kinds)])
+    os.replace(partial, path)

@@ -15,18 +15,22 @@ import numpy as np
 from .errors import RunError
 from .master import ALGORITHMS, Master
 from .progress import Progress
-from .recorder import Recorder
+from .recorder import Recorder, write_csv
 from .ssd import read_ssd
 
 
 def run(ssp_path: str, stop: float | None = None, step: float | None = None, algorithm: str = "gauss-seidel",
         overrides: dict[str, Any] | Iterable[str] | None = None, record: Iterable[str] | None = None,
-        start: float | None = None, progress: bool = False) -> np.ndarray:
+        start: float | None = None, progress: bool = False, out: str | None = None) -> np.ndarray:
     """Runs the system of `ssp_path` (an .ssp, an unpacked SSP directory or an .ssd) from
     `start` to `stop` in communication steps of `step` (defaults: the SSD's default
     experiment) with the master `algorithm`; `overrides` ({"comp.var": value} or
     ["comp.var=value"]) are set after the SSD's parameter bindings. Returns the results as a
-    structured array (``time`` and ``component.variable`` columns); raises RunError."""
+    structured array (``time`` and ``component.variable`` columns); raises RunError.
+
+    With `out`, the results are written there as CSV before any instance is freed, so that
+    the rows computed before a failure are kept whatever freeing the FMUs does; a failure
+    before the first row writes nothing."""
     if algorithm not in ALGORITHMS:
         raise RunError(f"algorithm {algorithm!r}: choose {' or '.join(ALGORITHMS)}")
     work_dir = tempfile.mkdtemp(prefix="flightfmu-run-")
@@ -51,7 +55,15 @@ def run(ssp_path: str, stop: float | None = None, step: float | None = None, alg
         if not (math.isfinite(start) and math.isfinite(stop) and stop > start and step > 0):
             raise RunError(f"start {start}, stop {stop}, step {step}: need start < stop and step > 0")
         master = Master(spec, work_dir)
-        return simulate(master, start, stop, step, algorithm, parse_overrides(overrides), record, progress)
+        try:
+            rows = simulate(master, start, stop, step, algorithm, parse_overrides(overrides), record, progress)
+        except RunError as e:
+            if out is not None and e.results is not None and len(e.results):
+                write_csv(e.results, out)
+            raise
+        if out is not None:
+            write_csv(rows, out)
+        return rows
     finally:
         if master is not None:
             master.free()

@@ -39,6 +39,7 @@ class Connection:
 class ComponentSpec:
     name: str
     source: str  # path of the .fmu
+    uri: str = ""  # the source as the SSD writes it, for messages
 
 
 @dataclass
@@ -173,7 +174,7 @@ def read_ssd(path: str) -> SystemSpec:
         kind = e.get("type", FMU_TYPE)
         if kind != FMU_TYPE:
             raise RunError(f"component {e.get('name')}: type {kind} is not supported (only FMUs, {FMU_TYPE})")
-        components.append(ComponentSpec(e.get("name"), _resolve(ssd_dir, e.get("source"))))
+        components.append(ComponentSpec(e.get("name"), _resolve(ssd_dir, e.get("source")), e.get("source")))
     names = [c.name for c in components]
     if len(set(names)) != len(names):
         raise RunError(f"{ssd_path}: two components have the same name")
