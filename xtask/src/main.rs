@@ -13,6 +13,8 @@
 //! - `run SYSTEM.ssp [options]`: the co-simulation runner (`python -m flightfmu.runner`).
 //! - `fuzz [--seconds N] [--target NAME] [--update-corpus]`: the fuzz targets of `fuzz/`
 //!   (nightly, cargo-fuzz), N seconds each; fails on any crash, printing the input (`fuzz.rs`).
+//! - `soak [--minutes N]`: an hour (N minutes) of the F-16 system and of the ducted fan
+//!   hovering through the runner: finite, on the reference, memory flat.
 //! - `descriptions`, `references`: rewrite the checked-in `modelDescription/<id>.xml` and
 //!   `modelDescription/<id>_ref.csv` from the build (see `reference.rs`).
 
@@ -41,10 +43,11 @@ fn main() -> ExitCode {
             .args(["bench", "--bench", "f16"])),
         Some("run") => simulate(&root, &args[1..]),
         Some("fuzz") => fuzz::fuzz(&root, &args[1..]),
+        Some("soak") => soak(&root, &args[1..]),
         Some("descriptions") => reference::descriptions(&root),
         Some("references") => reference::results(&root),
         _ => {
-            eprintln!("usage: cargo xtask <dist | demo | test | cross | bench | run SYSTEM.ssp [runner options] | fuzz [--seconds N] | descriptions | references>");
+            eprintln!("usage: cargo xtask <dist | demo | test | cross | bench | run SYSTEM.ssp [runner options] | fuzz [--seconds N] | soak [--minutes N] | descriptions | references>");
             return ExitCode::from(2);
         }
     };
@@ -74,6 +77,17 @@ fn demo(root: &Path) -> Result<(), String> {
         "--out",
         "out",
     ]))
+}
+
+/// One simulated hour (or `--minutes N`) of the F-16 system and of the ducted fan hovering
+/// through the runner, on `dist/` (`python -m flightfmu.soak`).
+fn soak(root: &Path, args: &[String]) -> Result<(), String> {
+    let python = python::environment(root)?;
+    run(Command::new(&python)
+        .current_dir(root)
+        .env("PYTHONPATH", root.join("python"))
+        .args(["-m", "flightfmu.soak", "--dist", "dist"])
+        .args(args))
 }
 
 /// The co-simulation runner on an SSP, in the project's Python environment.
