@@ -10,20 +10,10 @@ use std::path::Path;
 const REGENERATE: &str = "run `cargo xtask descriptions` and review the diff";
 
 fn identifiers() -> Vec<&'static str> {
-    use flightfmu::models::*;
-    [
-        &f16::fmu::INFO,
-        &ductedfan::fmu::INFO,
-        &fixedwing::guidance_fmu::INFO,
-        &fixedwing::autopilot_fmu::INFO,
-        &sensors::fmu::INFO,
-        &wind::fmu::INFO,
-        &vtol::attitude_fmu::INFO,
-        &vtol::guidance_fmu::INFO,
-    ]
-    .iter()
-    .map(|info| info.identifier)
-    .collect()
+    flightfmu::models::FMUS
+        .iter()
+        .map(|fmu| fmu.info.identifier)
+        .collect()
 }
 
 fn archived(identifier: &str) -> String {

@@ -11,7 +11,8 @@ pub struct Fmu {
     /// The Cargo package of the cdylib (`fmus/<dir>/Cargo.toml`).
     pub package: &'static str,
     pub info: &'static crate::fmi::ModelInfo,
-    /// HTML with a `<!-- VARIABLES -->` line where the variable table goes.
+    /// The body of the FMU's documentation page (`xtask/src/documentation.html` is the page
+    /// around it), with a `<!-- VARIABLES -->` line where the variable table goes.
     pub documentation: &'static str,
 }
 
