@@ -484,6 +484,10 @@ fn a_trim_just_past_the_data_trims_with_a_warning_that_says_where() {
     for _ in 0..100 {
         f16.step(0.01);
     }
-    assert!((f16.get("vt") - 130.0 * 0.3048).abs() < 1e-3, "{}", f16.get("vt"));
+    assert!(
+        (f16.get("vt") - 130.0 * 0.3048).abs() < 1e-3,
+        "{}",
+        f16.get("vt")
+    );
     assert!(f16.get("h").abs() < 1e-3, "{}", f16.get("h"));
 }

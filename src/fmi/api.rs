@@ -14,7 +14,7 @@ use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use super::ffi::*;
-use super::instance::{allowed, Instance, ErrorStatus, Snapshot};
+use super::instance::{allowed, ErrorStatus, Instance, Snapshot};
 use super::log::{Log, Severity};
 use super::model::Model;
 use super::values::Value;
@@ -406,11 +406,19 @@ unsafe fn state_handle<'a, M: Model>(state: fmi2FMUstate) -> Option<&'a mut Stat
 }
 
 /// Stores `snapshot` in `*state`: over the one there, or in a new one that `owner` keeps.
-unsafe fn put_state<M: Model>(owner: &mut Handle<M>, state: *mut fmi2FMUstate, snapshot: Snapshot<M>) {
+unsafe fn put_state<M: Model>(
+    owner: &mut Handle<M>,
+    state: *mut fmi2FMUstate,
+    snapshot: Snapshot<M>,
+) {
     match state_handle::<M>(*state) {
         Some(existing) => existing.snapshot = snapshot,
         None => {
-            let new = Box::into_raw(Box::new(StateHandle { tag: state_tag::<M>(), owner: owner as *const Handle<M>, snapshot }));
+            let new = Box::into_raw(Box::new(StateHandle {
+                tag: state_tag::<M>(),
+                owner: owner as *const Handle<M>,
+                snapshot,
+            }));
             owner.states.push(new);
             *state = new as fmi2FMUstate;
         }
@@ -459,7 +467,10 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
             return Err(h.instance.refuse(F, "FMUstate is not a state of this FMU"));
         };
         if !std::ptr::eq(saved.owner, h) {
-            return Err(h.instance.refuse(F, "the FMU state was made by another instance: free it with that one"));
+            return Err(h.instance.refuse(
+                F,
+                "the FMU state was made by another instance: free it with that one",
+            ));
         }
         let pointer = *state as *mut StateHandle<M>;
         h.states.retain(|&p| p != pointer);
@@ -483,7 +494,10 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
         let Some(size) = size.as_mut() else {
             return Err(null(i, F, "size"));
         };
-        *size = i.serialize(&saved.snapshot).map_err(|e| i.refuse(F, &e))?.len();
+        *size = i
+            .serialize(&saved.snapshot)
+            .map_err(|e| i.refuse(F, &e))?
+            .len();
         Ok(fmi2OK)
     })
 }

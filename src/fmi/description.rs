@@ -200,7 +200,9 @@ impl Variable {
         match (self.causality, self.variability) {
             // The defaults: exact (parameters, constants) or none (inputs).
             (Causality::Parameter | Causality::Input, _) | (_, Variability::Constant) => None,
-            (Causality::Output | Causality::CalculatedParameter | Causality::Local, _) => Some("calculated"),
+            (Causality::Output | Causality::CalculatedParameter | Causality::Local, _) => {
+                Some("calculated")
+            }
         }
     }
 
@@ -442,7 +444,15 @@ impl ModelInfo {
         variables: &'static [Variable],
         (start_time, stop_time, step_size): (f64, f64, f64),
     ) -> Self {
-        ModelInfo { identifier, description, variables, start_time, stop_time, step_size, identity: std::sync::OnceLock::new() }
+        ModelInfo {
+            identifier,
+            description,
+            variables,
+            start_time,
+            stop_time,
+            step_size,
+            identity: std::sync::OnceLock::new(),
+        }
     }
 
     pub fn variable(&self, name: &str) -> Option<(usize, &'static Variable)> {

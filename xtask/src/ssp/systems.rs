@@ -142,7 +142,7 @@ const GUIDANCE_INPUTS: &[&str] = &[
     "pos_n", "pos_e", "h", "vel_n", "vel_e", "vel_d", "vt", "alpha", "beta", "phi", "theta", "psi",
 ];
 
-/// The paper's F-16 flight (its Figs. 3-4, CONTROL.md): the five-segment path at 156 m/s from
+/// The paper's F-16 flight (its Figs. 3-4; docs/control.md): the five-segment path at 156 m/s from
 /// sea level heading north, trimmed on the first segment, a 30 m/s wind from the north from
 /// 20 s on; wind → plant → sensors → guidance → autopilot → plant.
 fn f16_paper_path() -> System {
