@@ -17,6 +17,7 @@ use super::ffi::*;
 use super::instance::{allowed, ErrorStatus, Instance, Snapshot};
 use super::log::{Log, Severity};
 use super::model::Model;
+use super::resources::Resources;
 use super::values::Value;
 
 /// What an fmi2Component points to.
@@ -138,7 +139,7 @@ pub unsafe fn instantiate<M: Model>(
     instance_name: fmi2String,
     fmu_type: fmi2Type,
     guid: fmi2String,
-    _resource_location: fmi2String,
+    resource_location: fmi2String,
     functions: *const fmi2CallbackFunctions,
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
@@ -177,7 +178,7 @@ pub unsafe fn instantiate<M: Model>(
         log.event(&format!("instantiated {} {expected}", info.identifier));
         let handle = Box::new(Handle {
             tag: instance_tag::<M>(),
-            instance: Instance::<M>::new(log),
+            instance: Instance::<M>::with_resources(log, Resources::from_location(c_str(resource_location))),
             states: Vec::new(),
         });
         Box::into_raw(handle) as fmi2Component

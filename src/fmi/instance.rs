@@ -8,6 +8,7 @@ use super::ffi::*;
 use super::log::{Log, Severity};
 use super::model::Model;
 use super::serialized;
+use super::resources::Resources;
 use super::values::{check_set, check_value, SetPhase, Value, Values};
 
 /// The states of the FMI 2.0 Co-Simulation state machine that occur: fmi2DoStep returns only
@@ -65,6 +66,8 @@ pub struct Instance<M: Model> {
     /// A value was set in initialization mode since the model last initialized.
     dirty: bool,
     model: M,
+    /// Where the FMU's files are, for the model (fmi2Reset makes it anew).
+    resources: Resources,
 }
 
 /// The status of a call that was refused or failed, its message logged already.
@@ -72,6 +75,11 @@ pub type ErrorStatus = fmi2Status;
 
 impl<M: Model> Instance<M> {
     pub fn new(log: Log) -> Self {
+        Self::with_resources(log, Resources::none())
+    }
+
+    /// An instance whose model finds its files in `resources`.
+    pub fn with_resources(log: Log, resources: Resources) -> Self {
         let info = M::info();
         Instance {
             log,
@@ -80,7 +88,8 @@ impl<M: Model> Instance<M> {
             time: 0.0,
             values: Values::start(info.variables),
             dirty: true,
-            model: M::new(),
+            model: M::with_resources(&resources),
+            resources,
         }
     }
 
@@ -217,7 +226,7 @@ impl<M: Model> Instance<M> {
         self.time = 0.0;
         self.values = Values::start(M::info().variables);
         self.dirty = true;
-        self.model = M::new();
+        self.model = M::with_resources(&self.resources);
         self.log.event("reset to the start values");
         Ok(())
     }
@@ -407,7 +416,7 @@ impl<M: Model> Instance<M> {
         }
         let mut values = Values::start(info.variables);
         values.replace(p.values);
-        let mut model = M::new();
+        let mut model = M::with_resources(&self.resources);
         model.load(p.model, &values)?;
         Ok(Snapshot {
             mode: p.mode,

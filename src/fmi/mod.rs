@@ -17,6 +17,7 @@ pub mod log;
 pub mod model;
 pub mod platform;
 pub mod serialized;
+pub mod resources;
 pub mod values;
 
 pub use declare::{Group, Slot};
@@ -25,4 +26,5 @@ pub use instance::{Instance, Mode};
 pub use log::Log;
 pub use model::Model;
 pub use platform::{Platform, PLATFORMS};
+pub use resources::Resources;
 pub use values::{Value, Values};

@@ -5,6 +5,7 @@ use serde::{de::DeserializeOwned, Serialize};
 
 use super::description::ModelInfo;
 use super::log::Log;
+use super::resources::Resources;
 use super::values::Values;
 
 pub trait Model: Clone + Send + Sized + 'static {
@@ -17,6 +18,14 @@ pub trait Model: Clone + Send + Sized + 'static {
 
     /// A new model in its start state (at fmi2Instantiate and fmi2Reset).
     fn new() -> Self;
+
+    /// A new model of an instance whose FMU's files are in `resources` (from fmi2Instantiate's
+    /// fmuResourceLocation; fmi2Reset and a deserialized state keep it). Only a model that
+    /// reads files needs more than [`Model::new`].
+    fn with_resources(resources: &Resources) -> Self {
+        let _ = resources;
+        Self::new()
+    }
 
     /// Computes what the parameters and the inputs' start values fix (the initial state, a
     /// trim) and writes every output. Called during initialization mode whenever a value was

@@ -7,7 +7,8 @@ use nalgebra::Vector3;
 
 use super::guidance::{guide, Aircraft};
 use super::path::{Path, PAPER_PATH};
-use crate::fmi::{Log, Model, ModelInfo, Values};
+use crate::fmi::resources::text_or_file;
+use crate::fmi::{Log, Model, ModelInfo, Resources, Values};
 use crate::math::attitude::Euler;
 use crate::{model_variables, variables};
 
@@ -15,9 +16,9 @@ variables! {
     /// Where the path comes from.
     #[derive(Clone, Debug, PartialEq)]
     pub struct PathSource {
-        /// The desired path as text (start, line and arc items; see the documentation); the paper's path by default. Ignored when path_file is set
-        path: String = string_parameter(PAPER_PATH),
-        /// A file holding the path as text (absolute, or relative to the importer's working directory); empty: use path
+        /// The desired path as text (start, line and arc items; see the documentation). Empty: the file path_file, else the FMU's resources/scenario.path, else the paper's path
+        path: String = string_parameter(""),
+        /// A file holding the path as text, read when path is empty: an absolute path, or a name in the FMU's resources folder
         path_file: String = string_parameter(""),
     }
 
@@ -130,17 +131,26 @@ pub struct FixedWingGuidance {
     gains: Gains,
     /// Distance along the path reached so far: the nearest point is sought from here on.
     progress: f64,
+    resources: Resources,
 }
 
-fn load_path(values: &Values) -> Result<Path, String> {
+/// The file in which an SSP's own copy of this FMU carries its path.
+pub const SCENARIO_FILE: &str = "scenario.path";
+
+/// The path and where it came from: the text, the file, the FMU's scenario file or the
+/// paper's path (see [`text_or_file`]).
+fn load_path(values: &Values, resources: &Resources) -> Result<(Path, String), String> {
     let source = VARIABLES.path.read(values);
-    let file = source.path_file.as_str();
-    if file.is_empty() {
-        Path::parse(&source.path).map_err(|e| format!("parameter path: {e}"))
-    } else {
-        let text =
-            std::fs::read_to_string(file).map_err(|e| format!("path_file \"{file}\": {e}"))?;
-        Path::parse(&text).map_err(|e| format!("path_file \"{file}\": {e}"))
+    let text = ("path", source.path.as_str());
+    let file = ("path_file", source.path_file.as_str());
+    match text_or_file(resources, text, file, SCENARIO_FILE)? {
+        Some((text, origin)) => Path::parse(&text)
+            .map(|p| (p, origin.clone()))
+            .map_err(|e| format!("{origin}: {e}")),
+        None => Ok((
+            Path::parse(PAPER_PATH).expect("the paper's path parses"),
+            "the paper's path".into(),
+        )),
     }
 }
 
@@ -196,18 +206,23 @@ impl Model for FixedWingGuidance {
     }
 
     fn new() -> Self {
+        Self::with_resources(&Resources::none())
+    }
+
+    fn with_resources(resources: &Resources) -> Self {
         let values = Values::start(Variables::ALL);
         FixedWingGuidance {
-            path: load_path(&values).expect("the paper's path parses"),
+            path: Path::parse(PAPER_PATH).expect("the paper's path parses"),
             gains: VARIABLES.gains.read(&values),
             progress: 0.0,
+            resources: resources.clone(),
         }
     }
 
     fn initialize(&mut self, _time: f64, values: &mut Values, log: &Log) -> Result<(), String> {
-        let path = load_path(values)?;
+        let (path, origin) = load_path(values, &self.resources)?;
         log.event(&format!(
-            "path of {:.1} m at {} m/s",
+            "path of {:.1} m at {} m/s from {origin}",
             path.length(),
             path.speed
         ));
@@ -217,6 +232,7 @@ impl Model for FixedWingGuidance {
             path,
             gains: VARIABLES.gains.read(values),
             progress,
+            resources: self.resources.clone(),
         };
         self.update(values);
         Ok(())
@@ -235,9 +251,48 @@ impl Model for FixedWingGuidance {
         if !progress.is_finite() {
             return Err("the saved path progress is not finite".into());
         }
-        self.path = load_path(values)?;
+        self.path = load_path(values, &self.resources)?.0;
         self.gains = VARIABLES.gains.read(values);
         self.progress = progress;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_fmus_scenario_file_is_flown_unless_a_text_or_a_file_is_given() {
+        let dir = std::env::temp_dir().join(format!(
+            "flightfmu-fixedwing-resources-{}",
+            std::process::id()
+        ));
+        std::fs::create_dir_all(&dir).unwrap();
+        let start = "start 0 0 0 heading 0 gamma 0 speed 100\n";
+        std::fs::write(dir.join(SCENARIO_FILE), format!("{start}line 200\n")).unwrap();
+        std::fs::write(dir.join("other.path"), format!("{start}line 300\n")).unwrap();
+        let length = |resources: &Resources, text: &str, file: &str| {
+            let mut values = Values::start(Variables::ALL);
+            values.set_string(VARIABLES.path.vr(PathSource::path), text);
+            values.set_string(VARIABLES.path.vr(PathSource::path_file), file);
+            let mut model = FixedWingGuidance::with_resources(resources);
+            model
+                .initialize(0.0, &mut values, &Log::silent())
+                .map(|()| model.path.length())
+        };
+        let resources = Resources::in_folder(&dir);
+        assert_eq!(length(&resources, "", ""), Ok(200.0));
+        assert_eq!(length(&resources, "", "other.path"), Ok(300.0));
+        let text = format!("{start}line 50");
+        assert_eq!(length(&resources, &text, "other.path"), Ok(50.0));
+        let paper = Path::parse(PAPER_PATH).unwrap().length();
+        assert_eq!(length(&Resources::none(), "", ""), Ok(paper));
+        let e = length(&Resources::none(), "", "other.path").unwrap_err();
+        assert!(
+            e.starts_with("path_file \"other.path\": a relative name is looked up in the FMU's resources folder"),
+            "{e}"
+        );
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }

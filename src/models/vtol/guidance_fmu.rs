@@ -8,7 +8,8 @@ use nalgebra::Vector2;
 
 use super::guidance::{length, step, Commands, State};
 use super::mission::{Mission, PAPER_SCENARIO};
-use crate::fmi::{Log, Model, ModelInfo, Values};
+use crate::fmi::resources::text_or_file;
+use crate::fmi::{Log, Model, ModelInfo, Resources, Values};
 use crate::{model_variables, variables};
 
 const DEG: f64 = PI / 180.0;
@@ -18,9 +19,9 @@ variables! {
     /// Where the mission comes from.
     #[derive(Clone, Debug, PartialEq)]
     pub struct MissionSource {
-        /// The mission as text (takeoff, goto, hover, yaw, land, attitude and speed items; see the documentation); the paper's attitude scenario by default. Ignored when mission_file is set
-        mission: String = string_parameter(PAPER_SCENARIO),
-        /// A file holding the mission as text (absolute, or relative to the importer's working directory); empty: use mission
+        /// The mission as text (takeoff, goto, hover, yaw, land, attitude and speed items; see the documentation). Empty: the file mission_file, else the FMU's resources/scenario.mission, else the paper's attitude scenario
+        mission: String = string_parameter(""),
+        /// A file holding the mission as text, read when mission is empty: an absolute path, or a name in the FMU's resources folder
         mission_file: String = string_parameter(""),
     }
 
@@ -153,17 +154,26 @@ pub struct VtolGuidance {
     mission: Mission,
     gains: Option<Gains>,
     state: State,
+    resources: Resources,
 }
 
-fn load_mission(values: &Values) -> Result<Mission, String> {
+/// The file in which an SSP's own copy of this FMU carries its mission.
+pub const SCENARIO_FILE: &str = "scenario.mission";
+
+/// The mission and where it came from: the text, the file, the FMU's scenario file or the
+/// paper's scenario (see [`text_or_file`]).
+fn load_mission(values: &Values, resources: &Resources) -> Result<(Mission, String), String> {
     let source = VARIABLES.mission.read(values);
-    let file = source.mission_file.as_str();
-    if file.is_empty() {
-        Mission::parse(&source.mission).map_err(|e| format!("parameter mission: {e}"))
-    } else {
-        let text =
-            std::fs::read_to_string(file).map_err(|e| format!("mission_file \"{file}\": {e}"))?;
-        Mission::parse(&text).map_err(|e| format!("mission_file \"{file}\": {e}"))
+    let text = ("mission", source.mission.as_str());
+    let file = ("mission_file", source.mission_file.as_str());
+    match text_or_file(resources, text, file, SCENARIO_FILE)? {
+        Some((text, origin)) => Mission::parse(&text)
+            .map(|m| (m, origin.clone()))
+            .map_err(|e| format!("{origin}: {e}")),
+        None => Ok((
+            Mission::parse(PAPER_SCENARIO).expect("the paper's scenario parses"),
+            "the paper's scenario".into(),
+        )),
     }
 }
 
@@ -212,14 +222,25 @@ impl Model for VtolGuidance {
         VtolGuidance::default()
     }
 
+    fn with_resources(resources: &Resources) -> Self {
+        VtolGuidance {
+            resources: resources.clone(),
+            ..VtolGuidance::default()
+        }
+    }
+
     fn initialize(&mut self, time: f64, values: &mut Values, log: &Log) -> Result<(), String> {
-        let mission = load_mission(values)?;
-        log.event(&format!("mission of {} items", mission.items.len()));
+        let (mission, origin) = load_mission(values, &self.resources)?;
+        log.event(&format!(
+            "mission of {} items from {origin}",
+            mission.items.len()
+        ));
         let state = State::start(&mission, &VARIABLES.inputs.read(values), time);
         let mut started = VtolGuidance {
             mission,
             gains: Some(VARIABLES.gains.read(values)),
             state,
+            resources: self.resources.clone(),
         };
         // A zero-length step: the commands at the start, nothing integrated.
         started.update(time, 0.0, values)?;
@@ -236,7 +257,7 @@ impl Model for VtolGuidance {
     }
 
     fn load(&mut self, saved: State, values: &Values) -> Result<(), String> {
-        let mission = load_mission(values)?;
+        let (mission, _) = load_mission(values, &self.resources)?;
         let numbers = [
             saved.item_start,
             saved.target_h,
@@ -306,6 +327,36 @@ mod tests {
             assert_eq!(values.real(VARIABLES.outputs.vr(Outputs::h_cmd)), 0.0);
             assert_eq!(values.real(VARIABLES.outputs.vr(Outputs::psi_cmd)), 0.0);
         }
+    }
+
+    #[test]
+    fn the_fmus_scenario_file_is_flown_unless_a_text_or_a_file_is_given() {
+        let dir = std::env::temp_dir().join(format!(
+            "flightfmu-vtol-resources-{}",
+            std::process::id()
+        ));
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(dir.join(SCENARIO_FILE), "takeoff 5\nland\n").unwrap();
+        std::fs::write(dir.join("other.mission"), "takeoff 5\nhover 1\nland\n").unwrap();
+        let items = |text: &str, file: &str| {
+            let mut values = Values::start(Variables::ALL);
+            values.set_string(VARIABLES.mission.vr(MissionSource::mission), text);
+            values.set_string(VARIABLES.mission.vr(MissionSource::mission_file), file);
+            let mut model = VtolGuidance::with_resources(&Resources::in_folder(&dir));
+            model
+                .initialize(0.0, &mut values, &Log::silent())
+                .map(|()| model.mission.items.len())
+        };
+        assert_eq!(items("", ""), Ok(2));
+        assert_eq!(items("", "other.mission"), Ok(3));
+        assert_eq!(items("hover 1", "other.mission"), Ok(1));
+        let e = items("", "missing.mission").unwrap_err();
+        let folder = dir.display().to_string();
+        assert!(
+            e.contains("mission_file \"missing.mission\"") && e.contains(&folder),
+            "{e}"
+        );
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 
     #[test]
