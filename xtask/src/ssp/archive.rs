@@ -1,4 +1,6 @@
-//! The `.ssp` archive: the SSD and a copy of every FMU the system uses.
+//! The `.ssp` archive: the SSD and a copy of every FMU the system uses (`resources/<Id>.fmu`),
+//! and for a component with files of its own a copy of its own with them in the FMU's
+//! `resources/` folder (`resources/<Component>/<Id>.fmu`).
 
 use std::collections::BTreeMap;
 use std::io::{Read, Write};
@@ -27,31 +29,70 @@ pub(super) fn write_ssp(system: &Checked, dist: &Path) -> Result<PathBuf, String
     let path = dist.join(format!("{}.ssp", system.system.name));
     let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
-    let options = zip::write::SimpleFileOptions::default()
-        .compression_method(zip::CompressionMethod::Deflated);
     let mut entries: Vec<(String, Vec<u8>)> =
         vec![("SystemStructure.ssd".into(), system.ssd().into_bytes())];
-    let used: BTreeMap<&str, &ModelInfo> = system
-        .models
-        .iter()
-        .map(|info| (info.identifier, *info))
-        .collect();
-    for (id, info) in used {
-        let fmu = dist.join(format!("{id}.fmu"));
-        if description_in(&fmu)? != info.model_description_xml() {
-            return Err(format!(
-                "{}: its modelDescription.xml is not the one of this build; rebuild with `cargo xtask dist`",
-                fmu.display()
-            ));
+    // One copy of each FMU for the components without files of their own, one copy each for
+    // the others, with their files in its resources/.
+    let mut shared: BTreeMap<String, &ModelInfo> = BTreeMap::new();
+    for (c, info) in system.system.components.iter().zip(&system.models) {
+        let fmu = built_fmu(dist, info)?;
+        let files: Vec<(&str, &str)> = (system.system.files.iter())
+            .filter(|f| f.component == c.name)
+            .map(|f| (f.name.as_str(), f.text.as_str()))
+            .collect();
+        if files.is_empty() {
+            shared.insert(system.system.source(c), info);
+        } else {
+            entries.push((system.system.source(c), with_resources(&fmu, &files)?));
         }
-        let bytes = std::fs::read(&fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
-        entries.push((format!("resources/{id}.fmu"), bytes));
+    }
+    for (source, info) in shared {
+        let fmu = built_fmu(dist, info)?;
+        entries.push((source, std::fs::read(&fmu).map_err(|e| format!("{}: {e}", fmu.display()))?));
     }
     for (name, bytes) in entries {
-        zip.start_file(name.as_str(), options)
+        zip.start_file(name.as_str(), options())
             .map_err(|e| e.to_string())?;
         zip.write_all(&bytes).map_err(|e| e.to_string())?;
     }
     zip.finish().map_err(|e| e.to_string())?;
     Ok(path)
+}
+
+fn options() -> zip::write::SimpleFileOptions {
+    zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated)
+}
+
+/// `dist/<Id>.fmu`, made sure to be the FMU of this build.
+fn built_fmu(dist: &Path, info: &ModelInfo) -> Result<PathBuf, String> {
+    let fmu = dist.join(format!("{}.fmu", info.identifier));
+    if description_in(&fmu)? != info.model_description_xml() {
+        return Err(format!(
+            "{}: its modelDescription.xml is not the one of this build; rebuild with `cargo xtask dist`",
+            fmu.display()
+        ));
+    }
+    Ok(fmu)
+}
+
+/// A copy of the FMU `fmu` with `files` (name, text) in its `resources/`, over any of the
+/// same name.
+fn with_resources(fmu: &Path, files: &[(&str, &str)]) -> Result<Vec<u8>, String> {
+    let at = |e: zip::result::ZipError| format!("{}: {e}", fmu.display());
+    let mut original = zip::ZipArchive::new(std::fs::File::open(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?)
+        .map_err(at)?;
+    let mut copy = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
+    let replaced: Vec<String> = files.iter().map(|(name, _)| format!("resources/{name}")).collect();
+    for i in 0..original.len() {
+        let entry = original.by_index_raw(i).map_err(at)?;
+        let name = entry.name().map_err(at)?.to_string();
+        if !replaced.contains(&name) {
+            copy.raw_copy_file(entry).map_err(at)?;
+        }
+    }
+    for (name, (_, text)) in replaced.iter().zip(files) {
+        copy.start_file(name.as_str(), options()).map_err(at)?;
+        copy.write_all(text.as_bytes()).map_err(|e| e.to_string())?;
+    }
+    Ok(copy.finish().map_err(at)?.into_inner())
 }

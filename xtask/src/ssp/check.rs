@@ -43,6 +43,12 @@ fn is_name(s: &str) -> bool {
         && !s.starts_with(|c: char| c.is_ascii_digit())
 }
 
+fn is_file_name(s: &str) -> bool {
+    !s.is_empty()
+        && !s.starts_with('.')
+        && s.chars().all(|c| c.is_ascii_alphanumeric() || "._-".contains(c))
+}
+
 /// Checks `system` against the FMUs' variable lists; the error lists every problem found.
 pub(super) fn check(system: &System) -> Result<Checked<'_>, String> {
     let mut problems = Vec::new();
@@ -179,6 +185,11 @@ pub(super) fn check(system: &System) -> Result<Checked<'_>, String> {
                 type_text(value.type_name())
             ));
         }
+        if let Value::String(_) = value {
+            problems.push(format!(
+                "{what}: a String value, which not every SSP tool sets (OMSimulator 2.1.3 drops ssv:String values): give the text as a file of the component's FMU (System::resource)"
+            ));
+        }
         let number = match value {
             Value::Real(r) => Some(r),
             Value::Integer(n) => Some(n as f64),
@@ -193,6 +204,21 @@ pub(super) fn check(system: &System) -> Result<Checked<'_>, String> {
             }
         }
         bindings.push((i, v, value));
+    }
+    let mut files = BTreeSet::new();
+    for f in &system.files {
+        let what = format!("file {} of {}", f.name, f.component);
+        if !index.contains_key(f.component.as_str()) {
+            problems.push(format!("{what}: there is no component {}", f.component));
+        }
+        if !is_file_name(&f.name) {
+            problems.push(format!(
+                "{what}: a file of resources/ is named by letters, digits, '.', '_' and '-', not starting with '.'"
+            ));
+        }
+        if !files.insert((&f.component, &f.name)) {
+            problems.push(format!("{what} is given twice"));
+        }
     }
     if problems.is_empty() {
         Ok(Checked {
@@ -226,7 +252,13 @@ mod tests {
             .set("F16.trim_mode", 1.5)
             .set("F16.vt", 3.0)
             .set("S.seed", 3)
-            .set("S.seed", 4);
+            .set("S.seed", 4)
+            .component("G", "FixedWingGuidance")
+            .set("G.path", "line 100")
+            .resource("Nobody", "scenario.path", "")
+            .resource("G", "../scenario.path", "")
+            .resource("G", "scenario.path", "")
+            .resource("G", "scenario.path", "");
         let e = check(&s).err().expect("refused");
         for expected in [
             "no FMU NoSuchFmu",
@@ -239,6 +271,10 @@ mod tests {
             "F16.trim_mode is an Integer, not a Real",
             "only parameters and inputs' start values can be bound",
             "S.seed is bound twice",
+            "G.path = String(\"line 100\"): a String value, which not every SSP tool sets",
+            "file scenario.path of Nobody: there is no component Nobody",
+            "file ../scenario.path of G: a file of resources/ is named by",
+            "file scenario.path of G is given twice",
         ] {
             assert!(e.contains(expected), "missing \"{expected}\" in\n{e}");
         }

@@ -3,7 +3,10 @@
 //! What libcosim's SSP loader needs is written as it reads it: connectors with their types on
 //! every component, the `ssd`/`ssc`/`ssv`/`osp` prefixes it matches literally, one parameter
 //! set per component, and the step size as the `com.opensimulationplatform` annotation of
-//! the default experiment.
+//! the default experiment. OMSimulator (2.1.3) takes the kind of system and its step size
+//! only from an `org.openmodelica` annotation of the root system (without it the import
+//! aborts): a fixed-step master (`oms:FixedStepMaster`) at the same step size. Both are
+//! annotations, which the SSP 1.0 schema admits and other tools ignore.
 
 use std::collections::BTreeSet;
 
@@ -30,6 +33,10 @@ const NAMESPACES: &[(&str, &str)] = &[
     (
         "xmlns:osp",
         "http://opensimulationplatform.com/SSP/OSPAnnotations",
+    ),
+    (
+        "xmlns:oms",
+        "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd",
     ),
 ];
 
@@ -72,6 +79,7 @@ impl Checked<'_> {
             }
             x.end();
         }
+        openmodelica_annotation(&mut x, s.step_size);
         x.end();
         let units: BTreeSet<&str> = (self.models.iter().flat_map(|info| info.variables))
             .filter(|v| is_connector(v) && !v.unit.is_empty())
@@ -115,7 +123,7 @@ impl Checked<'_> {
             Attributes::new()
                 .with("name", &c.name)
                 .with("type", "application/x-fmu-sharedlibrary")
-                .with("source", format!("resources/{}.fmu", info.identifier)),
+                .with("source", self.system.source(c)),
         );
         x.start("ssd:Connectors", Attributes::new());
         for v in info.variables.iter().filter(|v| is_connector(v)) {
@@ -158,6 +166,23 @@ impl Checked<'_> {
         }
         x.end();
     }
+}
+
+/// The last child of the root system: OMSimulator's fixed-step master at `step` s.
+fn openmodelica_annotation(x: &mut XmlWriter, step: f64) {
+    x.start("ssd:Annotations", Attributes::new());
+    x.start("ssc:Annotation", Attributes::new().with("type", "org.openmodelica"));
+    x.start("oms:Annotations", Attributes::new());
+    x.start("oms:SimulationInformation", Attributes::new());
+    // OMSimulator needs a description that is not empty.
+    x.empty(
+        "oms:FixedStepMaster",
+        Attributes::new().with("description", "oms-ma").with("stepSize", format!("{step:?}")),
+    );
+    x.end();
+    x.end();
+    x.end();
+    x.end();
 }
 
 fn is_connector(v: &Variable) -> bool {
@@ -223,6 +248,7 @@ pub(super) mod tests {
             r#"<ssv:Parameter name="step_speed"><ssv:Real value="30.0"/></ssv:Parameter>"#,
             r#"<ssv:Parameter name="seed"><ssv:Integer value="1"/></ssv:Parameter>"#,
             r#"<osp:FixedStepAlgorithm baseStepSize="0.01"/>"#,
+            r#"<ssd:Annotations><ssc:Annotation type="org.openmodelica"><oms:Annotations><oms:SimulationInformation><oms:FixedStepMaster description="oms-ma" stepSize="0.01"/></oms:SimulationInformation></oms:Annotations></ssc:Annotation></ssd:Annotations></ssd:System>"#,
             r#"<ssc:Unit name="m/s"><ssc:BaseUnit m="1" s="-1"/></ssc:Unit>"#,
         ] {
             assert!(ssd.contains(expected), "missing {expected}");

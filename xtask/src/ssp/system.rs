@@ -84,6 +84,17 @@ pub struct Connection {
     pub to: Endpoint,
 }
 
+/// A file in the `resources/` folder of a component's FMU: how text (a path, a mission)
+/// reaches an FMU in every SSP tool, since not every tool sets a String parameter
+/// (OMSimulator 2.1.3 drops `ssv:String` values). The SSP carries a copy of the FMU of its
+/// own for such a component.
+#[derive(Clone, Debug)]
+pub struct File {
+    pub component: String,
+    pub name: String,
+    pub text: String,
+}
+
 #[derive(Clone, Debug)]
 pub struct Binding {
     pub target: Endpoint,
@@ -98,6 +109,7 @@ pub struct System {
     pub components: Vec<Component>,
     pub connections: Vec<Connection>,
     pub bindings: Vec<Binding>,
+    pub files: Vec<File>,
     pub start_time: f64,
     pub stop_time: f64,
     pub step_size: f64,
@@ -111,6 +123,7 @@ impl System {
             components: Vec::new(),
             connections: Vec::new(),
             bindings: Vec::new(),
+            files: Vec::new(),
             start_time: 0.0,
             stop_time: 60.0,
             step_size: 0.01,
@@ -132,6 +145,26 @@ impl System {
             fmu: fmu.into(),
         });
         self
+    }
+
+    /// A file `name` with `text` in the `resources/` folder of `component`'s FMU.
+    pub fn resource(mut self, component: &str, name: &str, text: &str) -> Self {
+        self.files.push(File {
+            component: component.into(),
+            name: name.into(),
+            text: text.into(),
+        });
+        self
+    }
+
+    /// Where the SSP holds the FMU of `component`: the copy of its FMU that components share,
+    /// or, when it has files of its own, its own copy (named by the model identifier still).
+    pub fn source(&self, component: &Component) -> String {
+        if self.files.iter().any(|f| f.component == component.name) {
+            format!("resources/{}/{}.fmu", component.name, component.fmu)
+        } else {
+            format!("resources/{}.fmu", component.fmu)
+        }
     }
 
     /// `"A.out"` → `"B.in"`.

@@ -76,7 +76,7 @@ fn ducted_fan_paper_attitude() -> System {
     .set("DuctedFan.trim_mode", 1)
     .set("DuctedFan.h_0", 0.0)
     .set("DuctedFan.ground_height", -10.0)
-    .set("Guidance.mission", flightfmu::models::vtol::mission::PAPER_SCENARIO)
+    .resource("Guidance", MISSION_FILE, flightfmu::models::vtol::mission::PAPER_SCENARIO)
 }
 
 /// A waypoint mission: take off from the ground to 10 m, a 20 m square at 3 m/s hovering 5 s
@@ -87,12 +87,16 @@ fn ducted_fan_mission() -> System {
         "A ducted-fan mission: take off to 10 m, four waypoints at 3 m/s with 5 s hovers, return and land; 3 m/s wind from the north; sensor noise",
     )
     .experiment(0.0, 100.0, 0.01)
-    .set("Guidance.mission", VTOL_MISSION)
+    .resource("Guidance", MISSION_FILE, VTOL_MISSION)
     .set("Wind.mean_speed", 3.0)
     .set("Wind.mean_from", 0.0)
     .set("Sensors.seed", 8)
     .sensor_dynamics("Sensors", VTOL_SENSORS)
 }
+
+/// The file VtolGuidance reads its mission from, in its FMU's resources (in every SSP tool: a
+/// String parameter is not set by all of them).
+const MISSION_FILE: &str = flightfmu::models::vtol::guidance_fmu::SCENARIO_FILE;
 
 /// The mission of `DuctedFanMission`.
 const VTOL_MISSION: &str = include_str!("../../../paths/square.mission");
