@@ -44,3 +44,26 @@ def assert_libcosim_matches(ssp: str, ours, checked: dict, step: float, stop: fl
             theirs = observer.last_real_values(slave_index=slaves[component], variable_references=vrs[component])
             mine = [ours[f"{component}.{n}"][k + 1] for n in names]
             np.testing.assert_allclose(theirs, mine, rtol=1e-9, atol=1e-9, err_msg=f"{component} at step {k}")
+
+
+def importer(variable: str) -> str:
+    """The importer program named by the environment variable `variable` (FMUCHECK, FMUSIM,
+    OMSIMULATOR); the test is skipped when it is not set."""
+    path = os.environ.get(variable)
+    if not path:
+        pytest.skip(f"{variable} is not set: importer tests skipped (point it at the program, see the README)")
+    if not (os.path.isfile(path) and os.access(path, os.X_OK)):
+        pytest.fail(f"{variable}={path} is not an executable file")
+    return os.path.abspath(path)
+
+
+def pytest_terminal_summary(terminalreporter):
+    """One line for each importer whose tests were skipped, with how many."""
+    reasons: dict[str, int] = {}
+    for report in terminalreporter.stats.get("skipped", []):
+        reason = report.longrepr[2] if isinstance(report.longrepr, tuple) else str(report.longrepr)
+        if "importer tests skipped" in reason:
+            reason = reason.removeprefix("Skipped: ")
+            reasons[reason] = reasons.get(reason, 0) + 1
+    for reason, count in reasons.items():
+        terminalreporter.write_line(f"{reason}: {count} tests")

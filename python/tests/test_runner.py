@@ -43,11 +43,11 @@ def jacobi(ssp):
     return run(ssp, stop=30.0, step=STEP, algorithm="jacobi")
 
 
-def runner(*args):
-    """The command line, as a user types it; returns (exit status, stderr)."""
+def runner(*args, cwd=ROOT):
+    """The command line, as a user types it (in `cwd`); returns (exit status, stderr)."""
     env = dict(os.environ, PYTHONPATH=os.path.join(ROOT, "python"))
     p = subprocess.run([sys.executable, "-m", "flightfmu.runner", *args], capture_output=True, text=True, env=env,
-                       cwd=ROOT, timeout=300)
+                       cwd=cwd, timeout=300)
     return p.returncode, p.stderr
 
 
@@ -208,6 +208,22 @@ def test_mistakes_in_the_command_are_named_before_anything_runs(ssp):
     assert status == 2 and "only parameters and inputs can be set" in err
     status, err = runner(ssp, "--record", "Nope.x")
     assert status == 2 and "there is no component Nope" in err
+
+
+def test_a_system_runs_from_any_working_directory_and_finds_its_files_in_the_fmus_resources(tmp_path):
+    """DuctedFanMission's guidance reads its mission from the resources/ of its own copy of the
+    FMU, by the default name or by a relative mission_file, wherever the run is started."""
+    ssp = dist("DuctedFanMission.ssp")
+    for extra in ([], ["--set", "Guidance.mission_file=scenario.mission"]):
+        out = tmp_path / "out.csv"
+        status, err = runner(ssp, "--stop", "20", *extra, "--record", "Guidance.target_n,Guidance.target_e",
+                             "--out", str(out), "--quiet", cwd=tmp_path)
+        assert status == 0, err
+        rows = np.genfromtxt(out, delimiter=",", names=True, deletechars="")
+        # The square's first waypoint, after the takeoff to 10 m.
+        assert (rows["Guidance.target_n"][-1], rows["Guidance.target_e"][-1]) == (10.0, -10.0)
+    status, err = runner(ssp, "--stop", "1", "--set", "Guidance.mission_file=nowhere.mission", "--quiet", cwd=tmp_path)
+    assert status == 1 and re.search(r'mission_file "nowhere.mission": .*resources/nowhere.mission', err), err
 
 
 def test_the_same_seed_reproduces_the_noise_and_another_seed_changes_it(ssp):

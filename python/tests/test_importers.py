@@ -1,0 +1,178 @@
+"""Every FMU and system through importers that share no code with fmpy: the FMU Compliance
+Checker (fmuCheck), the Reference FMUs' fmusim and OpenModelica's OMSimulator.
+
+They are given by the environment: FMUCHECK, FMUSIM and OMSIMULATOR name the programs (`.ci/run`
+points them at the copies beside the repository, ../shared/importers/bin). Without one, its tests
+are skipped, and the run ends with one line saying what was skipped."""
+
+from __future__ import annotations
+
+import csv
+import math
+import os
+import re
+import subprocess
+import xml.etree.ElementTree as ET
+import zipfile
+
+import numpy as np
+import pytest
+from conftest import ROOT, dist, importer
+from fmpy import read_model_description, simulate_fmu
+
+FMUS = ["F16", "DuctedFan", "FixedWingGuidance", "FixedWingAutopilot", "Sensors", "Wind", "VtolGuidance",
+        "VtolAttitude"]
+SSPS = ["F16OpenLoop", "F16PaperPath", "DuctedFanPaperAttitude", "DuctedFanMission"]
+SSD = "{http://ssp-standard.org/SSP1/SystemStructureDescription}"
+
+
+def default_experiment(fmu: str) -> tuple[float, float]:
+    """(stop time, step size) of an FMU's DefaultExperiment."""
+    e = read_model_description(fmu).defaultExperiment
+    return float(e.stopTime), float(e.stepSize)
+
+
+def trim_inputs(name: str, stop: float) -> np.ndarray | None:
+    """The F16's command inputs held at its trim (read with fmpy) from 0 to `stop`, so that it
+    flies level; the other FMUs run on their inputs' start values (the ducted fan rests on its
+    legs, the controllers and sensors see a vehicle at rest)."""
+    if name != "F16":
+        return None
+    from fmpy import extract
+    from fmpy.fmi2 import FMU2Slave
+
+    fmu = dist("F16.fmu")
+    md = read_model_description(fmu)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    f16 = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier="F16", instanceName="trim")
+    f16.instantiate()
+    f16.setupExperiment(startTime=0.0)
+    f16.enterInitializationMode()
+    f16.exitInitializationMode()
+    trim = f16.getReal([vr[f"trim_{c}"] for c in ("throttle", "elevator", "aileron", "rudder")])
+    f16.terminate()
+    f16.freeInstance()
+    names = ["throttle_cmd", "elevator_cmd", "aileron_cmd", "rudder_cmd"]
+    return np.array([(0.0, *trim), (stop, *trim)], dtype=[("time", float)] + [(n, float) for n in names])
+
+
+def input_file(inputs: np.ndarray | None, path) -> list[str]:
+    """The inputs as a CSV file (time, then one column per input), for an importer's option."""
+    if inputs is None:
+        return []
+    with open(path, "w") as f:
+        f.write(",".join(inputs.dtype.names) + "\n")
+        for row in inputs.tolist():
+            f.write(",".join(repr(x) for x in row) + "\n")
+    return [str(path)]
+
+
+def run(command: list[str], cwd, env_tmp) -> subprocess.CompletedProcess:
+    """Runs an importer in `cwd` with its temporary files under `env_tmp`."""
+    return subprocess.run(command, cwd=cwd, env=dict(os.environ, TMPDIR=str(env_tmp)), capture_output=True,
+                          text=True, timeout=600)
+
+
+# --- fmuCheck -----------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("name", FMUS)
+def test_fmucheck_finds_no_error_and_no_warning(name, tmp_path):
+    """The description checked against the standard, then a CS run over the default experiment at
+    its step size (the F16 at its trim), every FMI call checked, warnings logged (-l 3)."""
+    fmu_check = importer("FMUCHECK")
+    fmu = dist(f"{name}.fmu")
+    stop, step = default_experiment(fmu)
+    inputs = input_file(trim_inputs(name, stop), tmp_path / "in.csv")
+    p = run([fmu_check, "-k", "cs", "-h", repr(step), "-n", "0", "-l", "3", "-t", str(tmp_path),
+             *(["-i", *inputs] if inputs else []), "-o", str(tmp_path / "out.csv"), fmu], tmp_path, tmp_path)
+    log = p.stdout + p.stderr
+    assert p.returncode == 0, log
+    summary = log[log.index("FMU check summary:"):]
+    assert re.search(r"FMU reported:\s+0 warning\(s\) and error\(s\)", summary), log
+    assert re.search(r"Checker reported:\s+0 Warning\(s\)\s+0 Error\(s\)", summary), log
+    rows = np.genfromtxt(tmp_path / "out.csv", delimiter=",", names=True, deletechars="")
+    assert len(rows) == round(stop / step) + 1 and math.isclose(rows["time"][-1], stop), rows["time"][[0, -1]]
+
+
+# --- fmusim -------------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("name", FMUS)
+def test_fmusim_simulates_it_with_the_numbers_of_fmpy(name, tmp_path):
+    """A CS run over the default experiment (the F16 at its trim), with no message at level
+    warning: the same outputs as fmpy's simulate_fmu, row by row (fmusim writes 16 significant
+    digits)."""
+    fmusim = importer("FMUSIM")
+    fmu = dist(f"{name}.fmu")
+    stop, step = default_experiment(fmu)
+    trim = trim_inputs(name, stop)
+    inputs = input_file(trim, tmp_path / "in.csv")
+    out = tmp_path / "out.csv"
+    p = run([fmusim, "--interface-type", "cs", "--stop-time", repr(stop), "--output-interval", repr(step),
+             "--log-level", "warning", *(["--input-file", *inputs] if inputs else []), "--output-file", str(out),
+             fmu], tmp_path, tmp_path)
+    assert p.returncode == 0 and not p.stdout.strip() and not p.stderr.strip(), p.stdout + p.stderr
+    theirs = np.genfromtxt(out, delimiter=",", names=True, deletechars="")
+    ours = simulate_fmu(fmu, stop_time=stop, output_interval=step, fmi_type="CoSimulation", input=trim)
+    assert len(theirs) == len(ours) == round(stop / step) + 1
+    np.testing.assert_allclose(theirs["time"], ours["time"], rtol=0, atol=1e-9)
+    outputs = [v.name for v in read_model_description(fmu).modelVariables
+               if v.causality == "output" and v.type in ("Real", "Integer", "Boolean")]
+    assert outputs
+    for output in outputs:
+        np.testing.assert_allclose(theirs[output], ours[output].astype(float), rtol=1e-12, atol=1e-12,
+                                   err_msg=output)
+
+
+# --- OMSimulator --------------------------------------------------------------------------------
+
+def ssd_of(ssp: str) -> ET.Element:
+    with zipfile.ZipFile(ssp) as z:
+        return ET.fromstring(z.read("SystemStructure.ssd"))
+
+
+def plant_of(ssd: ET.Element) -> str:
+    names = [c.get("name") for c in ssd.iter(f"{SSD}Component")]
+    return next(n for n in names if n in ("F16", "DuctedFan"))
+
+
+def libcosim_final_position(ssp: str, plant: str, stop: float, step: float) -> list[float]:
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+
+    execution = CosimExecution.from_ssp_file(ssp_path=ssp, step_size=int(round(step * 1e9)))
+    observer = CosimObserver.create_last_value()
+    assert execution.add_observer(observer=observer)
+    index = next(s.index for s in execution.slave_infos() if s.name.decode() == plant)
+    vr = {v.name: v.valueReference for v in read_model_description(dist(f"{plant}.fmu")).modelVariables}
+    assert execution.simulate_until(target_time=int(round(stop * 1e9)))
+    return observer.last_real_values(slave_index=index, variable_references=[vr["pos_n"], vr["pos_e"], vr["h"]])
+
+
+@pytest.mark.parametrize("name", SSPS)
+def test_omsimulator_flies_the_system_as_libcosim_does(name, tmp_path):
+    """OMSimulator 2.1.3 runs the SSP to its stop time (which it must be given: it ignores the
+    SSD's default experiment), from a working directory that is not the repository's, with not
+    one error or warning line in its log (its exit status is 0 even then); the plant ends within
+    0.1 m of where it ends in libcosim."""
+    oms = importer("OMSIMULATOR")
+    ssp = dist(f"{name}.ssp")
+    ssd = ssd_of(ssp)
+    experiment = ssd.find(f"{SSD}DefaultExperiment")
+    stop = float(experiment.get("stopTime"))
+    step = float(next(e for e in experiment.iter() if e.tag.endswith("FixedStepAlgorithm")).get("baseStepSize"))
+    out = tmp_path / "out.csv"
+    p = run([oms, f"--stopTime={stop!r}", f"--resultFile={out}", ssp], tmp_path, tmp_path)
+    log = p.stdout + p.stderr
+    assert p.returncode == 0, log
+    problems = [line for line in log.splitlines() if re.match(r"\s*(error|warning)\b", line)]
+    assert not problems, log
+    with open(out) as f:
+        rows = list(csv.DictReader(f))
+    assert math.isclose(float(rows[-1]["time"]), stop, abs_tol=1e-9), rows[-1]["time"]
+    plant = plant_of(ssd)
+    system = ssd.find(f"{SSD}System").get("name")
+    prefix = f"{ssd.get('name')}.{system}.{plant}."
+    theirs = [float(rows[-1][prefix + v]) for v in ("pos_n", "pos_e", "h")]
+    ours = libcosim_final_position(ssp, plant, stop, step)
+    assert np.abs(np.subtract(theirs, ours)).max() < 0.1, (theirs, ours)
+    assert not [d for d in os.listdir(tmp_path) if d.startswith(ssd.get("name") + "-")], "a working folder left"
