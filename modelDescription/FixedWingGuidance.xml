@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FixedWingGuidance" guid="{2e7a94d1-c643-1754-53d9-12038230aa99}" description="Fixed-wing flight-path guidance by required acceleration (L1 look-ahead plus path curvature): load factor, bank error and airspeed commands" version="0.1.0" generationTool="flightfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FixedWingGuidance" guid="{ec821485-29a8-5839-2f23-14aedbb1d580}" description="Fixed-wing flight-path guidance by required acceleration (L1 look-ahead plus path curvature): load factor, bank error and airspeed commands" version="0.1.0" generationTool="flightfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FixedWingGuidance" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -35,10 +35,10 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="60" stepSize="0.01"/>
   <ModelVariables>
-    <ScalarVariable name="path" valueReference="0" description="The desired path as text (start, line and arc items; see the documentation); the paper's path by default. Ignored when path_file is set" causality="parameter" variability="fixed">
-      <String start="# The paper's F-16 path: sea level, north, 156 m/s (512 ft/s)&#10;start 0 0 0 heading 0 gamma 0 speed 156&#10;line 122       # 400 ft level&#10;arc 518 heading 0 gamma 90    # quarter upward circle, 1700 ft&#10;line 244       # 800 ft vertical climb&#10;arc 518 heading 90 gamma 0    # quarter circle ending level, heading east&#10;line 3000      # level flight east&#10;"/>
+    <ScalarVariable name="path" valueReference="0" description="The desired path as text (start, line and arc items; see the documentation). Empty: the file path_file, else the FMU's resources/scenario.path, else the paper's path" causality="parameter" variability="fixed">
+      <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="path_file" valueReference="1" description="A file holding the path as text (absolute, or relative to the importer's working directory); empty: use path" causality="parameter" variability="fixed">
+    <ScalarVariable name="path_file" valueReference="1" description="A file holding the path as text, read when path is empty: an absolute path, or a name in the FMU's resources folder" causality="parameter" variability="fixed">
       <String start=""/>
     </ScalarVariable>
     <ScalarVariable name="lookahead_time" valueReference="2" description="Look-ahead distance along the path, as time at the ground speed" causality="parameter" variability="fixed">
