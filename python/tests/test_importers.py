@@ -152,8 +152,9 @@ def libcosim_final_position(ssp: str, plant: str, stop: float, step: float) -> l
 def test_omsimulator_flies_the_system_as_libcosim_does(name, tmp_path):
     """OMSimulator 2.1.3 runs the SSP to its stop time (which it must be given: it ignores the
     SSD's default experiment), from a working directory that is not the repository's, with not
-    one error or warning line in its log (its exit status is 0 even then); the plant ends within
-    0.1 m of where it ends in libcosim."""
+    one error or warning line in its log (its exit status is 0 even then); the plant ends where
+    it ends in libcosim: within 3.3e-9 m measured, about the 12 significant digits of
+    OMSimulator's result file (1e-6 m asserted)."""
     oms = importer("OMSIMULATOR")
     ssp = dist(f"{name}.ssp")
     ssd = ssd_of(ssp)
@@ -174,5 +175,5 @@ def test_omsimulator_flies_the_system_as_libcosim_does(name, tmp_path):
     prefix = f"{ssd.get('name')}.{system}.{plant}."
     theirs = [float(rows[-1][prefix + v]) for v in ("pos_n", "pos_e", "h")]
     ours = libcosim_final_position(ssp, plant, stop, step)
-    assert np.abs(np.subtract(theirs, ours)).max() < 0.1, (theirs, ours)
+    assert np.abs(np.subtract(theirs, ours)).max() < 1e-6, (theirs, ours)
     assert not [d for d in os.listdir(tmp_path) if d.startswith(ssd.get("name") + "-")], "a working folder left"
