@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VtolGuidance" guid="{715c78b1-8abb-ddd8-7bec-c4630bdb5615}" description="Ducted-fan VTOL flight-path and velocity controller: flies a mission (takeoff, waypoints at a speed, hover, yaw, land, open attitude schedules) known beforehand, commanding pitch, roll, yaw and altitude" version="0.1.0" generationTool="flightfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VtolGuidance" guid="{a6bfad79-cda6-db6d-8bcf-526c4b82aaf6}" description="Ducted-fan VTOL flight-path and velocity controller: flies a mission (takeoff, waypoints at a speed, hover, yaw, land, open attitude schedules) known beforehand, commanding pitch, roll, yaw and altitude" version="0.1.0" generationTool="flightfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VtolGuidance" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -26,9 +26,6 @@
       <BaseUnit rad="1" s="-1"/>
       <DisplayUnit name="deg/s" factor="57.29577951308232"/>
     </Unit>
-    <Unit name="1/s2">
-      <BaseUnit s="-2"/>
-    </Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Initialization, trim results, resets"/>
@@ -39,10 +36,10 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="15" stepSize="0.01"/>
   <ModelVariables>
-    <ScalarVariable name="mission" valueReference="0" description="The mission as text (takeoff, goto, hover, yaw, land, attitude and speed items; see the documentation); the paper's attitude scenario by default. Ignored when mission_file is set" causality="parameter" variability="fixed">
-      <String start="# the paper's attitude scenario (Figs. 9-10), 15 s&#10;attitude 5 pitch 5 roll 0 yaw 0 altitude 0&#10;attitude 4 pitch 0 roll 5&#10;attitude 6 pitch 0 roll 0&#10;"/>
+    <ScalarVariable name="mission" valueReference="0" description="The mission as text (takeoff, goto, hover, yaw, land, attitude and speed items; see the documentation). Empty: the file mission_file, else the FMU's resources/scenario.mission, else the paper's attitude scenario" causality="parameter" variability="fixed">
+      <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="mission_file" valueReference="1" description="A file holding the mission as text (absolute, or relative to the importer's working directory); empty: use mission" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission_file" valueReference="1" description="A file holding the mission as text, read when mission is empty: an absolute path, or a name in the FMU's resources folder" causality="parameter" variability="fixed">
       <String start=""/>
     </ScalarVariable>
     <ScalarVariable name="speed" valueReference="2" description="Horizontal speed of a goto that gives none (and of no speed item before it); also the speed limit of position holds" causality="parameter" variability="fixed">
@@ -78,8 +75,8 @@
     <ScalarVariable name="velocity_gain" valueReference="12" description="Horizontal acceleration command per m/s of velocity error" causality="parameter" variability="fixed">
       <Real unit="1/s" min="0" max="100" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="velocity_integral_gain" valueReference="13" description="Horizontal acceleration per m of integrated velocity error (takes out wind and drag)" causality="parameter" variability="fixed">
-      <Real unit="1/s2" min="0" max="100" start="0.5"/>
+    <ScalarVariable name="velocity_integral_gain" valueReference="13" description="Horizontal acceleration per m of integrated velocity error [1/s2] (takes out wind and drag)" causality="parameter" variability="fixed">
+      <Real min="0" max="100" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="velocity_integral_limit" valueReference="14" description="Largest acceleration the velocity integrator may hold" causality="parameter" variability="fixed">
       <Real unit="m/s2" min="0" start="4"/>
