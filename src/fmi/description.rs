@@ -72,6 +72,9 @@ pub struct Variable {
     /// Inputs this output depends on at the same communication point (none: outputs are
     /// computed from the state at the end of a step).
     pub depends_on: &'static [&'static str],
+    /// The knowns (inputs, parameters) an output's initial value depends on, when it is not
+    /// every one of them: an importer solving the initialization as a loop then leaves it out.
+    pub initially_depends_on: Option<&'static [&'static str]>,
 }
 
 impl Variable {
@@ -91,6 +94,7 @@ impl Variable {
             min: f64::NEG_INFINITY,
             max: f64::INFINITY,
             depends_on: &[],
+            initially_depends_on: None,
         }
     }
 
@@ -186,6 +190,11 @@ impl Variable {
     }
     pub const fn depends_on(mut self, inputs: &'static [&'static str]) -> Self {
         self.depends_on = inputs;
+        self
+    }
+    /// The initial value depends only on these knowns (none: it is fixed by the model).
+    pub const fn initially_depends_on(mut self, knowns: &'static [&'static str]) -> Self {
+        self.initially_depends_on = Some(knowns);
         self
     }
 
@@ -568,6 +577,15 @@ impl ModelInfo {
         x.end();
     }
 
+    /// The indices (value reference + 1) of the variables `names`, as a dependencies list.
+    fn indices(&self, names: &[&str]) -> String {
+        let index = |name: &&str| {
+            let (vr, _) = self.variable(name).expect("a dependency names an existing variable");
+            (vr + 1).to_string()
+        };
+        names.iter().map(index).collect::<Vec<_>>().join(" ")
+    }
+
     fn write_structure(&self, x: &mut XmlWriter) {
         x.start("ModelStructure", Attributes::new());
         x.start("Outputs", Attributes::new());
@@ -577,52 +595,45 @@ impl ModelInfo {
             .enumerate()
             .filter(|(_, v)| v.causality == Causality::Output)
         {
-            let deps: Vec<String> = v
-                .depends_on
-                .iter()
-                .map(|name| {
-                    (self
-                        .variable(name)
-                        .expect("depends_on names an existing input")
-                        .0
-                        + 1)
-                    .to_string()
-                })
-                .collect();
             x.empty(
                 "Unknown",
                 Attributes::new()
                     .with("index", i + 1)
-                    .with("dependencies", deps.join(" ")),
+                    .with("dependencies", self.indices(v.depends_on)),
             );
         }
         x.end();
         x.start("InitialUnknowns", Attributes::new());
         // Outputs and calculated parameters are computed at initialization from the knowns
         // of initialization mode (FMI 2.0 section 2.2.8): the inputs and the variables with
-        // initial="exact", here every parameter. Each depends on all of them.
+        // initial="exact", here every parameter. Each depends on all of them unless it says
+        // which (`initially_depends_on`).
         let knowns: Vec<String> = (self.variables.iter().enumerate())
             .filter(|(_, v)| matches!(v.causality, Causality::Input | Causality::Parameter))
             .map(|(i, _)| (i + 1).to_string())
             .collect();
-        let inputs = knowns.join(" ");
+        let all_knowns = knowns.join(" ");
         let computed = |v: &&Variable| {
             matches!(
                 v.causality,
                 Causality::Output | Causality::CalculatedParameter
             )
         };
-        for (i, _) in self
+        for (i, v) in self
             .variables
             .iter()
             .enumerate()
             .filter(|(_, v)| computed(v))
         {
+            let dependencies = match v.initially_depends_on {
+                None => all_knowns.clone(),
+                Some(names) => self.indices(names),
+            };
             x.empty(
                 "Unknown",
                 Attributes::new()
                     .with("index", i + 1)
-                    .with("dependencies", &inputs),
+                    .with("dependencies", dependencies),
             );
         }
         x.end();

@@ -425,7 +425,8 @@ fn land(state: &mut State, u: &Inputs, g: &Gains, rate: f64, dt: f64) -> f64 {
     } else {
         0.0
     };
-    if reached(state.touchdown_timer, g.touchdown_time) {
+    // A touchdown takes time: never found in a zero-length step (so landed starts false).
+    if dt > 0.0 && reached(state.touchdown_timer, g.touchdown_time) {
         state.landed = true;
         state.touchdown_timer = 0.0;
         state.h_cmd = u.h - g.landed_depth;

@@ -116,7 +116,10 @@ variables! {
         /// Mission item being flown: 1 for the first, ...; the number of items + 1 once the mission is complete (then the position is held)
         phase: i32 = integer_output(),
         /// true after a landing's touchdown, until the next item (connect to the attitude controller's landed: it takes the rotor down); false otherwise
-        landed: bool = boolean_output(),
+        // false at the start whatever the knowns (a touchdown takes time): declared so, it is no
+        // part of an initialization loop through the attitude controller, which OMSimulator
+        // 2.1.3 cannot solve with a Boolean in it.
+        landed: bool = boolean_output().initially_depends_on(&[]),
         /// Position being flown to or held, north
         target_n: f64 = output("m"),
         /// Position being flown to or held, east
