@@ -178,7 +178,10 @@ pub unsafe fn instantiate<M: Model>(
         log.event(&format!("instantiated {} {expected}", info.identifier));
         let handle = Box::new(Handle {
             tag: instance_tag::<M>(),
-            instance: Instance::<M>::with_resources(log, Resources::from_location(c_str(resource_location))),
+            instance: Instance::<M>::with_resources(
+                log,
+                Resources::from_location(c_str(resource_location)),
+            ),
             states: Vec::new(),
         });
         Box::into_raw(handle) as fmi2Component

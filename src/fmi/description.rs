@@ -580,7 +580,9 @@ impl ModelInfo {
     /// The indices (value reference + 1) of the variables `names`, as a dependencies list.
     fn indices(&self, names: &[&str]) -> String {
         let index = |name: &&str| {
-            let (vr, _) = self.variable(name).expect("a dependency names an existing variable");
+            let (vr, _) = self
+                .variable(name)
+                .expect("a dependency names an existing variable");
             (vr + 1).to_string()
         };
         names.iter().map(index).collect::<Vec<_>>().join(" ")

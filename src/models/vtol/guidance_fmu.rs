@@ -334,10 +334,8 @@ mod tests {
 
     #[test]
     fn the_fmus_scenario_file_is_flown_unless_a_text_or_a_file_is_given() {
-        let dir = std::env::temp_dir().join(format!(
-            "flightfmu-vtol-resources-{}",
-            std::process::id()
-        ));
+        let dir =
+            std::env::temp_dir().join(format!("flightfmu-vtol-resources-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         std::fs::write(dir.join(SCENARIO_FILE), "takeoff 5\nland\n").unwrap();
         std::fs::write(dir.join("other.mission"), "takeoff 5\nhover 1\nland\n").unwrap();

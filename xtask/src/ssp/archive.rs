@@ -48,7 +48,10 @@ pub(super) fn write_ssp(system: &Checked, dist: &Path) -> Result<PathBuf, String
     }
     for (source, info) in shared {
         let fmu = built_fmu(dist, info)?;
-        entries.push((source, std::fs::read(&fmu).map_err(|e| format!("{}: {e}", fmu.display()))?));
+        entries.push((
+            source,
+            std::fs::read(&fmu).map_err(|e| format!("{}: {e}", fmu.display()))?,
+        ));
     }
     for (name, bytes) in entries {
         zip.start_file(name.as_str(), options())
@@ -79,10 +82,15 @@ fn built_fmu(dist: &Path, info: &ModelInfo) -> Result<PathBuf, String> {
 /// same name.
 fn with_resources(fmu: &Path, files: &[(&str, &str)]) -> Result<Vec<u8>, String> {
     let at = |e: zip::result::ZipError| format!("{}: {e}", fmu.display());
-    let mut original = zip::ZipArchive::new(std::fs::File::open(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?)
-        .map_err(at)?;
+    let mut original = zip::ZipArchive::new(
+        std::fs::File::open(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?,
+    )
+    .map_err(at)?;
     let mut copy = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
-    let replaced: Vec<String> = files.iter().map(|(name, _)| format!("resources/{name}")).collect();
+    let replaced: Vec<String> = files
+        .iter()
+        .map(|(name, _)| format!("resources/{name}"))
+        .collect();
     for i in 0..original.len() {
         let entry = original.by_index_raw(i).map_err(at)?;
         let name = entry.name().map_err(at)?.to_string();

@@ -46,7 +46,8 @@ fn is_name(s: &str) -> bool {
 fn is_file_name(s: &str) -> bool {
     !s.is_empty()
         && !s.starts_with('.')
-        && s.chars().all(|c| c.is_ascii_alphanumeric() || "._-".contains(c))
+        && s.chars()
+            .all(|c| c.is_ascii_alphanumeric() || "._-".contains(c))
 }
 
 /// Checks `system` against the FMUs' variable lists; the error lists every problem found.

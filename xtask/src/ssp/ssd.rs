@@ -171,13 +171,18 @@ impl Checked<'_> {
 /// The last child of the root system: OMSimulator's fixed-step master at `step` s.
 fn openmodelica_annotation(x: &mut XmlWriter, step: f64) {
     x.start("ssd:Annotations", Attributes::new());
-    x.start("ssc:Annotation", Attributes::new().with("type", "org.openmodelica"));
+    x.start(
+        "ssc:Annotation",
+        Attributes::new().with("type", "org.openmodelica"),
+    );
     x.start("oms:Annotations", Attributes::new());
     x.start("oms:SimulationInformation", Attributes::new());
     // OMSimulator needs a description that is not empty.
     x.empty(
         "oms:FixedStepMaster",
-        Attributes::new().with("description", "oms-ma").with("stepSize", format!("{step:?}")),
+        Attributes::new()
+            .with("description", "oms-ma")
+            .with("stepSize", format!("{step:?}")),
     );
     x.end();
     x.end();
