@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VtolGuidance" guid="{ef088b08-d047-ce79-0f2c-cab47287200a}" description="Ducted-fan VTOL flight-path and velocity controller: flies a mission (takeoff, waypoints at a speed, hover, yaw, land, open attitude schedules) known beforehand, commanding pitch, roll, yaw and altitude" version="0.1.0" generationTool="flightfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VtolGuidance" guid="{2b8e3507-2223-af43-d2c2-626ac0fbd33e}" description="Ducted-fan VTOL flight-path and velocity controller: flies a mission (takeoff, waypoints at a speed, hover, yaw, land, open attitude schedules) known beforehand, commanding pitch, roll, yaw and altitude" version="0.1.0" generationTool="flightfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VtolGuidance" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -25,6 +25,9 @@
     <Unit name="rad/s">
       <BaseUnit rad="1" s="-1"/>
       <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="1/s2">
+      <BaseUnit s="-2"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -75,8 +78,8 @@
     <ScalarVariable name="velocity_gain" valueReference="12" description="Horizontal acceleration command per m/s of velocity error" causality="parameter" variability="fixed">
       <Real unit="1/s" min="0" max="100" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="velocity_integral_gain" valueReference="13" description="Horizontal acceleration per m of integrated velocity error [1/s2] (takes out wind and drag)" causality="parameter" variability="fixed">
-      <Real min="0" max="100" start="0.5"/>
+    <ScalarVariable name="velocity_integral_gain" valueReference="13" description="Horizontal acceleration per m of integrated velocity error (takes out wind and drag)" causality="parameter" variability="fixed">
+      <Real unit="1/s2" min="0" max="100" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="velocity_integral_limit" valueReference="14" description="Largest acceleration the velocity integrator may hold" causality="parameter" variability="fixed">
       <Real unit="m/s2" min="0" start="4"/>
