@@ -7,8 +7,8 @@ use super::description::{Causality, Variable};
 use super::ffi::*;
 use super::log::{Log, Severity};
 use super::model::Model;
-use super::serialized;
 use super::resources::Resources;
+use super::serialized;
 use super::values::{check_set, check_value, SetPhase, Value, Values};
 
 /// The states of the FMI 2.0 Co-Simulation state machine that occur: fmi2DoStep returns only

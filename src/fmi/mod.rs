@@ -16,8 +16,8 @@ pub mod instance;
 pub mod log;
 pub mod model;
 pub mod platform;
-pub mod serialized;
 pub mod resources;
+pub mod serialized;
 pub mod values;
 
 pub use declare::{Group, Slot};
