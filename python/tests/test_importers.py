@@ -2,7 +2,7 @@
 Checker (fmuCheck), the Reference FMUs' fmusim and OpenModelica's OMSimulator.
 
 They are given by the environment: FMUCHECK, FMUSIM and OMSIMULATOR name the programs (`.ci/run`
-points them at the copies beside the repository, ../shared/importers/bin). Without one, its tests
+points them at the copies CI keeps beside the repository). Without one, its tests
 are skipped, and the run ends with one line saying what was skipped."""
 
 from __future__ import annotations
