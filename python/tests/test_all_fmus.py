@@ -12,9 +12,11 @@ FMUS = sorted(glob.glob(os.path.join(ROOT, "dist", "*.fmu")))
 
 
 def test_dist_holds_every_fmu():
+    # modelDescription/<id>.xml: one for each FMU of flightfmu::models::FMUS (the Rust test
+    # tests/checked_in_descriptions.rs holds them to that list).
+    listed = {os.path.basename(f)[:-4] + ".fmu" for f in glob.glob(os.path.join(ROOT, "modelDescription", "*.xml"))}
     names = {os.path.basename(f) for f in FMUS}
-    assert names >= {"F16.fmu", "FixedWingGuidance.fmu", "FixedWingAutopilot.fmu", "Sensors.fmu", "Wind.fmu",
-                     "DuctedFan.fmu", "VtolGuidance.fmu", "VtolAttitude.fmu"}, names
+    assert listed and names >= listed, (names, listed)
 
 
 @pytest.mark.parametrize("fmu", FMUS, ids=os.path.basename)

@@ -145,10 +145,15 @@ pub unsafe fn instantiate<M: Model>(
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
     let result = catch_unwind(AssertUnwindSafe(|| {
-        let (logger, environment) = match functions.as_ref() {
-            Some(f) => (f.logger, f.componentEnvironment),
-            None => (None, std::ptr::null_mut()),
+        // Every error is reported through the importer's logger (FMI 2.0.4 §2.1.5): without
+        // the callback functions or their logger nothing could say why, so no instance.
+        let Some(functions) = functions.as_ref() else {
+            return std::ptr::null_mut();
         };
+        if functions.logger.is_none() {
+            return std::ptr::null_mut();
+        }
+        let (logger, environment) = (functions.logger, functions.componentEnvironment);
         let name = c_str(instance_name).unwrap_or("");
         let log = Log::new(logger, environment, name, logging_on != fmi2False);
         let refuse = |message: String| {

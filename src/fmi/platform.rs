@@ -24,6 +24,11 @@ pub const PLATFORMS: &[Platform] = &[
         extension: "dll",
     },
     Platform {
+        folder: "darwin64",
+        targets: &["x86_64-apple-darwin", "aarch64-apple-darwin"],
+        extension: "dylib",
+    },
+    Platform {
         folder: "aarch64-linux",
         targets: &["aarch64-unknown-linux-gnu"],
         extension: "so",

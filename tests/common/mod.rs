@@ -237,6 +237,28 @@ impl Fmu {
             .expect("fmi2Instantiate returned NULL")
     }
 
+    /// Whether fmi2Instantiate returns an instance with `callbacks` as given (freed again).
+    pub fn instantiates_with(&self, callbacks: *const fmi2CallbackFunctions) -> bool {
+        let (name, guid, resources) = (
+            CString::new("raw").unwrap(),
+            CString::new(self.guid.as_str()).unwrap(),
+            CString::new("file:///tmp").unwrap(),
+        );
+        let c = unsafe {
+            (self.instantiate)(
+                name.as_ptr(),
+                fmi2CoSimulation,
+                guid.as_ptr(),
+                resources.as_ptr(),
+                callbacks,
+                0,
+                0,
+            )
+        };
+        unsafe { (self.free)(c) };
+        !c.is_null()
+    }
+
     /// Instantiates with the given type and GUID; `Err` holds the logged messages.
     pub fn instantiate_with(
         &self,

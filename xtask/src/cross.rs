@@ -47,7 +47,7 @@ pub fn test(root: &Path) -> Result<(), String> {
         );
         let result = run(&mut command);
         if platform.folder == "win64" {
-            // Wine's server lingers after its last program: end ours (this prefix's only).
+            // End our Wine server (this prefix's only).
             let mut kill = Command::new("wineserver");
             wine_prefix_env(root, &mut kill);
             let _ = kill.arg("-k").stdin(Stdio::null()).status();
@@ -93,7 +93,13 @@ fn wine_prefix(root: &Path, command: &mut Command) -> Result<(), String> {
             start.elapsed().as_secs_f64()
         );
     }
-    process_prng(&prefix)
+    process_prng(&prefix)?;
+    // One server for the whole run: started on demand, Wine's server lingers 3 s after its
+    // last program, and a test program that connects as it quits loses its connection.
+    let mut server = Command::new("wineserver");
+    wine_prefix_env(root, &mut server);
+    let _ = server.arg("--persistent").stdin(Stdio::null()).status();
+    Ok(())
 }
 
 /// Rust's standard library on Windows draws its random numbers (the test binaries' hash maps;

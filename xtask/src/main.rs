@@ -21,6 +21,7 @@
 mod cross;
 mod documentation;
 mod fuzz;
+mod macos;
 mod package;
 mod python;
 mod reference;

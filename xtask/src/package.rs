@@ -3,8 +3,8 @@
 //!
 //! The platforms (`flightfmu::fmi::PLATFORMS`): `linux64` (the host's own build), `win64`
 //! (x86_64-pc-windows-gnu, MinGW-w64, its GNU runtime linked in), `aarch64-linux` (FMI 3.0's
-//! name; FMI 2.0 names no ARM Linux) and `darwin64` (one universal binary of x86_64 and arm64,
-//! linked by zig through cargo-zigbuild). `toolchain.rs` checks that each is there first.
+//! name; FMI 2.0 names no ARM Linux) and `darwin64` (one universal binary of x86_64 and arm64:
+//! `macos.rs`). `toolchain.rs` checks that each one's tools are there first.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -66,56 +66,44 @@ pub fn host() -> Result<&'static Platform, String> {
     })
 }
 
-/// cargo-zigbuild's target for one macOS library with both slices.
-pub const UNIVERSAL_MACOS: &str = "universal2-apple-darwin";
-
 /// Builds every FMU's library for `platform` (release).
 fn build(root: &Path, platform: &Platform, host: &Platform) -> Result<(), String> {
-    let mut build = Command::new(cargo());
-    build.current_dir(root);
-    if std::ptr::eq(platform, host) {
-        build.args(["build", "--release", "--quiet"]);
-    } else if platform.targets.len() > 1 {
-        build.env("PATH", toolchain::zig_path(root)?).args([
-            "zigbuild",
-            "--release",
-            "--quiet",
-            "--target",
-            UNIVERSAL_MACOS,
-        ]);
-    } else {
-        build.args([
-            "build",
-            "--release",
-            "--quiet",
-            "--target",
-            platform.targets[0],
-        ]);
-    }
-    for fmu in FMUS {
-        build.args(["-p", fmu.package]);
-    }
     println!("building the FMUs for {}", platform.folder);
+    let packages: Vec<&str> = FMUS.iter().map(|fmu| fmu.package).collect();
+    if platform.folder == "darwin64" && !std::ptr::eq(platform, host) {
+        let identifiers: Vec<&str> = FMUS.iter().map(|fmu| fmu.info.identifier).collect();
+        return crate::macos::build(root, platform, &packages, &identifiers);
+    }
+    let mut build = Command::new(cargo());
+    build
+        .current_dir(root)
+        .args(["build", "--release", "--quiet"]);
+    if !std::ptr::eq(platform, host) {
+        build.args(["--target", platform.targets[0]]);
+    }
+    for package in packages {
+        build.args(["-p", package]);
+    }
     run(&mut build)
 }
 
-/// Where cargo writes the library of `identifier` for `platform`.
+/// Where the library of `identifier` for `platform` is after [`build`].
 fn built_library(root: &Path, platform: &Platform, host: &Platform, identifier: &str) -> PathBuf {
-    let profile = if std::ptr::eq(platform, host) {
-        PathBuf::from("release")
-    } else if platform.targets.len() > 1 {
-        Path::new(UNIVERSAL_MACOS).join("release")
+    let folder = if std::ptr::eq(platform, host) {
+        root.join("target").join("release")
+    } else if platform.folder == "darwin64" {
+        crate::macos::output(root)
     } else {
-        Path::new(platform.targets[0]).join("release")
+        root.join("target")
+            .join(platform.targets[0])
+            .join("release")
     };
     let prefix = if platform.extension == "dll" {
         ""
     } else {
         "lib"
     };
-    root.join("target")
-        .join(profile)
-        .join(format!("{prefix}{identifier}.{}", platform.extension))
+    folder.join(format!("{prefix}{identifier}.{}", platform.extension))
 }
 
 fn package(

@@ -8,8 +8,17 @@ use flightfmu::fmi::Platform;
 
 use crate::run;
 
-/// zig and cargo-zigbuild, from PyPI, pinned: the macOS libraries are linked with them.
-const ZIG_REQUIREMENTS: &str = "ziglang==0.15.2\ncargo-zigbuild==0.24.1\n";
+/// ziglang from PyPI, pinned: its `libSystem.tbd` stands in for the macOS SDK (`macos.rs`).
+const ZIG_REQUIREMENTS: &str = "ziglang==0.15.2\n";
+
+/// The names LLVM's Mach-O linker goes by: Debian installs it with its version.
+const LD64_LLD: &[&str] = &[
+    "ld64.lld",
+    "ld64.lld-19",
+    "ld64.lld-18",
+    "ld64.lld-17",
+    "ld64.lld-16",
+];
 
 /// One missing piece and the command that installs it.
 struct Missing {
@@ -47,17 +56,26 @@ pub fn check_builds(root: &Path, platforms: &[&Platform], host: &Platform) -> Re
                     "libc6-dev-arm64-cross",
                 );
             }
-            "darwin64" if !python_venv_available() => missing.push(Missing {
-                what: "Python 3 with venv (zig and cargo-zigbuild come from PyPI into target/zig)"
-                    .into(),
-                install: "apt-get install python3-venv".into(),
-            }),
+            "darwin64" => {
+                if ld64_lld().is_none() {
+                    missing.push(Missing {
+                        what: "ld64.lld, LLVM's Mach-O linker".into(),
+                        install: "apt-get install lld-16".into(),
+                    });
+                }
+                if !python_venv_available() {
+                    missing.push(Missing {
+                        what: "Python 3 with venv (ziglang comes from PyPI into target/zig)".into(),
+                        install: "apt-get install python3-venv".into(),
+                    });
+                }
+            }
             _ => {}
         }
     }
     report(missing, &format!("building for {}", names(platforms)))?;
     if platforms.iter().any(|p| p.folder == "darwin64") {
-        zig_path(root)?;
+        zig_lib(root)?;
     }
     Ok(())
 }
@@ -85,26 +103,23 @@ pub fn check_runs(platforms: &[&Platform]) -> Result<(), String> {
     )
 }
 
-/// `PATH` with the build environment's `bin` first, where cargo-zigbuild and the Python that
-/// runs `python -m ziglang` are; the environment is made (from PyPI) when missing.
-pub fn zig_path(root: &Path) -> Result<String, String> {
+/// ziglang's `lib` folder, in a Python environment of its own under `target/zig`, made (from
+/// PyPI) when missing.
+pub fn zig_lib(root: &Path) -> Result<PathBuf, String> {
     let venv = root.join("target").join("zig");
-    let bin = venv.join("bin");
+    let python = venv.join("bin").join("python");
     let stamp = venv.join(".requirements-installed");
     if std::fs::read_to_string(&stamp).ok().as_deref() != Some(ZIG_REQUIREMENTS) {
-        println!(
-            "installing zig and cargo-zigbuild from PyPI into {}",
-            venv.display()
-        );
-        let system = std::env::var("PYTHON").unwrap_or_else(|_| "python3".into());
-        if !bin.join("python").exists() {
+        println!("installing ziglang from PyPI into {}", venv.display());
+        if !python.exists() {
+            let system = std::env::var("PYTHON").unwrap_or_else(|_| "python3".into());
             run(Command::new(&system).args(["-m", "venv"]).arg(&venv)).map_err(|e| {
                 format!("{e}\n(needs Python 3 with venv: apt-get install python3-venv)")
             })?;
         }
         let requirements = venv.join("requirements.txt");
         std::fs::write(&requirements, ZIG_REQUIREMENTS).map_err(|e| e.to_string())?;
-        run(Command::new(bin.join("python"))
+        run(Command::new(&python)
             .args([
                 "-m",
                 "pip",
@@ -114,20 +129,34 @@ pub fn zig_path(root: &Path) -> Result<String, String> {
                 "-r",
             ])
             .arg(&requirements))
-        .map_err(|e| {
-            format!(
-                "{e}\n(zig and cargo-zigbuild come from PyPI: pip install {})",
-                ZIG_REQUIREMENTS.replace('\n', " ")
-            )
-        })?;
+        .map_err(|e| format!("{e}\n(ziglang comes from PyPI: pip install {ZIG_REQUIREMENTS})"))?;
         std::fs::write(&stamp, ZIG_REQUIREMENTS).map_err(|e| e.to_string())?;
     }
-    let path = std::env::var_os("PATH").unwrap_or_default();
-    let mut dirs: Vec<PathBuf> = vec![bin];
-    dirs.extend(std::env::split_paths(&path));
-    std::env::join_paths(dirs)
-        .map(|p| p.to_string_lossy().into_owned())
-        .map_err(|e| e.to_string())
+    let output = Command::new(&python)
+        .args([
+            "-c",
+            "import os, ziglang; print(os.path.dirname(ziglang.__file__))",
+        ])
+        .output()
+        .map_err(|e| format!("{}: {e}", python.display()))?;
+    let lib = Path::new(String::from_utf8_lossy(&output.stdout).trim()).join("lib");
+    if !output.status.success() || !lib.is_dir() {
+        return Err(format!("ziglang in {} has no lib folder", venv.display()));
+    }
+    Ok(lib)
+}
+
+/// The first of [`LD64_LLD`] on `PATH`.
+pub fn ld64_lld() -> Option<String> {
+    LD64_LLD
+        .iter()
+        .find(|name| on_path(name))
+        .map(|name| name.to_string())
+}
+
+fn on_path(name: &str) -> bool {
+    std::env::var_os("PATH")
+        .is_some_and(|path| std::env::split_paths(&path).any(|dir| dir.join(name).is_file()))
 }
 
 fn names(platforms: &[&Platform]) -> String {
@@ -163,9 +192,7 @@ fn rust_target_installed(target: &str) -> bool {
 }
 
 fn program(missing: &mut Vec<Missing>, name: &str, package: &str) {
-    let found = std::env::var_os("PATH")
-        .is_some_and(|path| std::env::split_paths(&path).any(|dir| dir.join(name).is_file()));
-    if !found {
+    if !on_path(name) {
         missing.push(Missing {
             what: name.into(),
             install: format!("apt-get install {package}"),
