@@ -9,6 +9,33 @@ use flightfmu::models::f16::F16;
 use nalgebra::Vector3;
 
 /// A trimmed F-16 with its trim inputs set, and its values.
+type VariadicLogger = unsafe extern "C" fn(
+    ffi::fmi2ComponentEnvironment,
+    ffi::fmi2String,
+    ffi::fmi2Status,
+    ffi::fmi2String,
+    ffi::fmi2String,
+    ...
+);
+type SilentLogger = unsafe extern "C" fn(
+    ffi::fmi2ComponentEnvironment,
+    ffi::fmi2String,
+    ffi::fmi2Status,
+    ffi::fmi2String,
+    ffi::fmi2String,
+);
+
+/// Reads none of its arguments, so taking fewer than the caller passes is harmless in the C
+/// calling conventions of the platforms benchmarked here.
+unsafe extern "C" fn silent(
+    _env: ffi::fmi2ComponentEnvironment,
+    _name: ffi::fmi2String,
+    _status: ffi::fmi2Status,
+    _category: ffi::fmi2String,
+    _format: ffi::fmi2String,
+) {
+}
+
 fn trimmed() -> (F16, Values) {
     let mut values = Values::start(Variables::ALL);
     let mut f16 = F16::new();
@@ -73,7 +100,8 @@ fn benches(c: &mut Criterion) {
     let name = c"bench";
     let guid = std::ffi::CString::new(info.guid()).unwrap();
     let callbacks = ffi::fmi2CallbackFunctions {
-        logger: None,
+        // fmi2Instantiate refuses a NULL logger; this one drops every message.
+        logger: Some(unsafe { std::mem::transmute::<SilentLogger, VariadicLogger>(silent) }),
         allocateMemory: None,
         freeMemory: None,
         stepFinished: None,
