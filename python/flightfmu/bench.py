@@ -17,7 +17,8 @@ this; nothing here is asserted).
   libcosim (libcosimpy, from the .ssp, no observer) and OMSimulator (its command line, when
   `--omsimulator` or ``OMSIMULATOR`` names it; process start and result file included);
 - campaign runs per second with 1 and 2 workers (:mod:`flightfmu.campaign`, the shipped F-16
-  campaign by default).
+  campaign by default), and the CPU a run took in the workers and in the scheduler and
+  client's process (which the load of other processes changes much less than the rate).
 
 Each figure is the least of `--repeat` runs: other processes only ever add time.
 """
@@ -199,13 +200,19 @@ def jsbsim_f16(steps: int = 6000) -> tuple[float, float]:
 
 # --- Campaigns --------------------------------------------------------------------------------
 
-def campaign_rate(path: str, dist: str, workers: int, runs: int) -> float:
-    """Runs per second of the campaign `path` (`runs` of its runs) on a local cluster of
-    `workers` processes (flightfmu.campaign: the cluster's start is not counted)."""
+def campaign_rate(path: str, dist: str, workers: int, runs: int):
+    """The campaign `path` (`runs` of its runs) flown on a local cluster of `workers`
+    processes: its runs per second (flightfmu.campaign: the cluster's start is not counted)
+    and CPU per run (`Flown.worker_cpu`, `Flown.client_cpu`)."""
     from . import campaign
 
-    flown = campaign.fly(path, runs=runs, workers=workers, dist=dist, progress=False)
-    return flown.runs_per_second
+    return campaign.fly(path, runs=runs, workers=workers, dist=dist, progress=False)
+
+
+def campaign_cpu(flown) -> str:
+    runs = len(flown.rows)
+    return (f"CPU per run: {1e3 * flown.worker_cpu / runs:.0f} ms in the workers, "
+            f"{1e3 * flown.client_cpu / runs:.1f} ms in the scheduler and client")
 
 
 # --- criterion --------------------------------------------------------------------------------
@@ -301,9 +308,10 @@ def main(argv: list[str] | None = None) -> int:
     say("campaigns")
     name = os.path.basename(args.campaign)
     one, two = (campaign_rate(args.campaign, args.dist, workers, args.campaign_runs) for workers in (1, 2))
-    rows.append((f"campaign `{name}`, 1 worker", f"{one:.2f} runs/s",
-                 f"{args.campaign_runs} runs on a local Dask cluster, its start not counted"))
-    rows.append((f"campaign `{name}`, 2 workers", f"{two:.2f} runs/s", f"{two / one:.2f}x one worker"))
+    rows.append((f"campaign `{name}`, 1 worker", f"{one.runs_per_second:.2f} runs/s",
+                 f"{args.campaign_runs} runs on a local Dask cluster, its start not counted; {campaign_cpu(one)}"))
+    rows.append((f"campaign `{name}`, 2 workers", f"{two.runs_per_second:.2f} runs/s",
+                 f"{two.runs_per_second / one.runs_per_second:.2f}x one worker; {campaign_cpu(two)}"))
     print(table(rows))
     return 0
 

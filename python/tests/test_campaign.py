@@ -85,6 +85,19 @@ def test_one_worker_writes_a_row_per_run_with_its_values_and_metrics(one_worker)
     assert sorted(os.listdir(out)) == ["envelope.png", "metrics.png", "runs.csv", "runs.parquet"]
     # The trajectories come back decimated, 301 points in 3 s at 0.01 s.
     assert len(flown.trajectories[0]["time"]) <= 301
+    assert flown.worker_cpu > 0 and flown.client_cpu > 0
+
+
+@pytest.mark.parametrize("runs, workers", [(1, 1), (4, 2), (20, 2), (200, 2), (200, 8)])
+def test_runs_go_in_tasks_of_fewer_runs_towards_the_end(runs, workers):
+    from flightfmu.campaign.cluster import MOST_RUNS_PER_TASK, batches
+
+    tasks = batches(list(range(runs)), workers)
+    assert [k for task in tasks for k in task] == list(range(runs))
+    sizes = [len(task) for task in tasks]
+    assert sizes == sorted(sizes, reverse=True) and sizes[0] <= MOST_RUNS_PER_TASK
+    # The last two tasks of each worker are single runs, so that none waits for a long one.
+    assert sizes[-2 * workers:] == [1] * min(runs, 2 * workers)
 
 
 def test_two_workers_give_the_same_rows(short, one_worker):

@@ -1,19 +1,28 @@
 """The client side of a campaign on dask.distributed: a local cluster (processes, one thread
-each) or an existing one, the .ssp scattered once, one task a run, results as they come with
-a progress bar."""
+each) or an existing one, the .ssp scattered once, the runs in tasks of a few runs each (fewer
+near the end), results as they come with a progress bar.
+
+What a run costs beyond its flight is the scheduler's and client's bookkeeping of its task
+(about 3 to 6 ms of CPU a task here, whatever the task does) and the cluster's own periodic
+work; on a local cluster both run on the cores the workers fly on. Hence tasks of several runs
+(:func:`batches`) and, on a local cluster, Dask's periodic work made rare
+(:data:`LOCAL_CLUSTER`)."""
 
 from __future__ import annotations
 
 import hashlib
 import logging
+import math
 import os
 import sys
 import time
 from dataclasses import dataclass, field
 from typing import Any
 
+import dask
+
 from .spec import Campaign
-from .worker import fly as fly_one
+from .worker import fly_batch
 from .worker import unpacked_system
 
 
@@ -28,6 +37,10 @@ class Flown:
     seconds: float
     workers: int
     warnings: dict[str, int] = field(default_factory=dict)
+    # CPU seconds over `seconds`: the workers' processes (all their threads) and this process
+    # (the client; on a local cluster also its scheduler and the workers' nannies).
+    worker_cpu: float = math.nan
+    client_cpu: float = math.nan
 
     @property
     def runs_per_second(self) -> float:
@@ -36,6 +49,36 @@ class Flown:
     @property
     def failed(self) -> int:
         return sum(r["status"] != "ok" for r in self.rows)
+
+
+# A local cluster's own periodic work, made rare: its runs take a fraction of a second each and
+# no dashboard looks at it. At Dask's defaults (an event-loop tick every 20 ms, each worker's
+# memory checked every 100 ms and its stack sampled every 10 ms for the dashboard's profile, a
+# system monitor every 500 ms) an idle local cluster of two workers took about 12 % of a core
+# here (5 % in the scheduler and client's process, 3.4 % in each worker), which two workers on
+# two cores take from their runs; with these, about 1.5 %. A cluster of your own keeps its
+# configuration.
+LOCAL_CLUSTER = {
+    "distributed.admin.tick.interval": "1s",
+    "distributed.worker.memory.monitor-interval": "1s",
+    "distributed.admin.system-monitor.interval": "5s",
+    "distributed.worker.profile.enabled": False,
+}
+# The most runs in one task: the progress bar moves by at most this many runs, and a worker
+# that dies loses no more (the cluster flies them again elsewhere).
+MOST_RUNS_PER_TASK = 8
+
+
+def batches(runs: list, workers: int) -> list[list]:
+    """`runs` in tasks, in order: each half of what remains per worker (at most
+    MOST_RUNS_PER_TASK), so that the tasks are few while much remains and single runs at the
+    end, where the workers would otherwise wait for the last long task of one of them."""
+    tasks, i = [], 0
+    while i < len(runs):
+        size = max(1, min(MOST_RUNS_PER_TASK, (len(runs) - i) // (2 * workers)))
+        tasks.append(runs[i:i + size])
+        i += size
+    return tasks
 
 
 def default_workers() -> int:
@@ -64,8 +107,12 @@ def fly(campaign: Campaign, runs: int | None = None, workers: int | None = None,
         seed = campaign.run_seed(k)
         plans.append((k, seed, campaign.parameters(seed)))
     if scheduler is None:
-        cluster = LocalCluster(n_workers=workers or default_workers(), threads_per_worker=1, processes=True,
-                               dashboard_address=None, silence_logs=logging.ERROR)
+        with dask.config.set(LOCAL_CLUSTER):
+            # No dashboard; the scheduler's HTTP server (which Dask starts anyway) on a free
+            # port, not 8787, which another cluster may hold (Dask would warn).
+            cluster = LocalCluster(n_workers=workers or default_workers(), threads_per_worker=1, processes=True,
+                                   dashboard_address=None, scheduler_kwargs={"dashboard_address": ":0"},
+                                   silence_logs=logging.ERROR)
     else:
         cluster = None
     try:
@@ -78,32 +125,42 @@ def fly(campaign: Campaign, runs: int | None = None, workers: int | None = None,
             # so that runs per second measure the runs.
             client.gather([client.submit(unpacked_system, shared, digest, workers=[w], pure=False)
                            for w in client.scheduler_info()["workers"]])
+            tasks = batches([(k, {**campaign.fixed, **values}) for k, _, values in plans], n_workers)
+            cpu = _cpu(client)
             started = time.monotonic()
-            futures = [client.submit(fly_one, shared, digest, k, {**campaign.fixed, **values}, campaign.stop,
-                                     campaign.step, campaign.metrics, campaign.envelope, pure=False)
-                       for k, _, values in plans]
-            results = _gather(client, futures, runs, progress, started)
+            futures = client.map(fly_batch, [shared] * len(tasks), [digest] * len(tasks), tasks, stop=campaign.stop,
+                                 step=campaign.step, metric_list=campaign.metrics, envelope=campaign.envelope,
+                                 pure=False)
+            results = _gather(futures, tasks, runs, progress, started)
             seconds = time.monotonic() - started
+            worker_cpu, client_cpu = (b - a for a, b in zip(cpu, _cpu(client)))
     finally:
         if cluster is not None:
             cluster.close()
-    return _assemble(campaign, plans, results, seconds, n_workers)
+    flown = _assemble(campaign, plans, results, seconds, n_workers)
+    flown.worker_cpu, flown.client_cpu = worker_cpu, client_cpu
+    return flown
 
 
-def _gather(client, futures, runs: int, progress: bool, started: float) -> dict[int, dict]:
+def _cpu(client) -> tuple[float, float]:
+    """CPU seconds so far of the workers' processes (summed) and of this one."""
+    return sum(client.run(time.process_time).values()), time.process_time()
+
+
+def _gather(futures, tasks: list[list], runs: int, progress: bool, started: float) -> dict[int, dict]:
     from distributed import as_completed
 
     bar = Bar(progress, runs, started)
     results: dict[int, dict] = {}
-    index = {f.key: k for k, f in enumerate(futures)}
-    for future in as_completed(futures):
-        k = index[future.key]
+    index = {f.key: i for i, f in enumerate(futures)}
+    for future, batch in as_completed(futures, with_results=True, raise_errors=False):
         if future.status == "finished":
-            results[k] = future.result()
+            results.update((r["run"], r) for r in batch)
         else:  # the task itself failed: its worker died, or the cluster lost it
             error = future.exception()
-            results[k] = {"run": k, "status": "lost", "error": f"{type(error).__name__}: {error}", "metrics": {},
-                          "trajectory": None, "warnings": []}
+            for k, _ in tasks[index[future.key]]:
+                results[k] = {"run": k, "status": "lost", "error": f"{type(error).__name__}: {error}", "metrics": {},
+                              "trajectory": None, "warnings": [], "flown_until": math.nan}
         future.release()
         bar.update(len(results), sum(r["status"] != "ok" for r in results.values()))
     bar.close()

@@ -74,3 +74,18 @@ def fly(archive: bytes, digest: str, run_number: int, overrides: dict[str, Any],
     if envelope is not None:
         result["trajectory"] = metrics.trajectory(envelope, rows)
     return result
+
+
+def fly_batch(archive: bytes, digest: str, runs: list[tuple[int, dict[str, Any]]], stop: float | None,
+              step: float | None, metric_list: list, envelope: str | None) -> list[dict[str, Any]]:
+    """Flies the `runs` of one task, (run number, overrides) each, one after the other (see
+    :func:`fly`); anything else a run raises is recorded as its failure, so that it takes no
+    other run of the task with it."""
+    results = []
+    for run_number, overrides in runs:
+        try:
+            results.append(fly(archive, digest, run_number, overrides, stop, step, metric_list, envelope))
+        except Exception as e:  # noqa: BLE001 - recorded with the run
+            results.append({"run": run_number, "status": "failed", "error": f"{type(e).__name__}: {e}",
+                            "metrics": {}, "trajectory": None, "warnings": []})
+    return results
