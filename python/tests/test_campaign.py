@@ -67,12 +67,12 @@ def one_worker(short, tmp_path_factory):
 
 def test_one_worker_writes_a_row_per_run_with_its_values_and_metrics(one_worker):
     flown, out = one_worker
-    names = ["run", "seed", "status", "error", "Wind.step_speed", "Wind.step_from", "F16.h_0", "F16.xcg",
+    names = ["run", "seed", "status", "error", "flown_until", "Wind.step_speed", "Wind.step_from", "F16.h_0", "F16.xcg",
              "Sensors.seed", "max_path_error", "rms_path_error", "highest"]
     with open(os.path.join(out, "runs.csv")) as f:
         table = list(csv.reader(f))
     assert table[0] == names
-    assert [row[:4] for row in table[1:]] == [[str(k), str(flown.rows[k]["seed"]), "ok", ""] for k in range(4)]
+    assert [row[:5] for row in table[1:]] == [[str(k), str(flown.rows[k]["seed"]), "ok", "", "3.0"] for k in range(4)]
     parquet = pq.read_table(os.path.join(out, "runs.parquet")).to_pylist()
     assert parquet == flown.rows
     # The CSV gives every number back exactly.
@@ -186,10 +186,107 @@ def test_a_failed_run_is_recorded_and_the_others_fly(tmp_path, separate_cluster)
     assert 0 < len(failed) < 6
     for r in failed:
         assert r["status"] == "failed" and "step_speed" in r["error"] and math.isnan(r["max_path_error"])
+        assert math.isnan(r["flown_until"])  # refused at set-up: not a row flown
     for r in flown.rows:
         if r["status"] == "ok":
             assert r["error"] == "" and r["max_path_error"] > 0
     assert os.path.exists(tmp_path / "envelope.png")
+
+
+# The F-16 with a pythonfmu controller (test_runner_failures.py) that raises in its step from
+# fail_time on, which is dispersed: some runs fail at 1 s, the others fly to 2 s.
+FAILING = """
+system = "{system}"
+runs = 6
+seed = 11
+stop = 2.0
+step = 0.1
+
+[set]
+"Controller.k" = 0.0
+"Controller.mode" = 1
+
+[disperse]
+"Controller.fail_time" = {{ choice = [1.0, 1e9] }}
+"F16.h_0" = {{ uniform = [0.0, 100.0] }}
+
+[metrics]
+early_highest = {{ function = "max", column = "F16.h", before = 0.5 }}
+highest = {{ function = "max", column = "F16.h" }}
+final_speed = {{ function = "final", column = "F16.vt" }}
+"""
+
+
+@pytest.fixture(scope="module")
+def failing_system(tmp_path_factory):
+    from test_runner_failures import CONTROLLER, system
+
+    work = tmp_path_factory.mktemp("pythonfmu")
+    (work / "Controller.py").write_text(CONTROLLER)
+    subprocess.run([sys.executable, "-m", "pythonfmu", "build", "-f", "Controller.py", "-d", str(work)],
+                   cwd=work, check=True, capture_output=True)
+    return system(work / "Failing.ssp", {"F16": "resources/F16.fmu", "Controller": "resources/Controller.fmu"},
+                  ["F16.alpha Controller.u", "Controller.y F16.elevator_cmd"],
+                  {"resources/F16.fmu": dist("F16.fmu"), "resources/Controller.fmu": str(work / "Controller.fmu")})
+
+
+def test_a_failed_run_has_the_metrics_its_flight_up_to_the_failure_fixes(tmp_path, failing_system, separate_cluster):
+    from flightfmu.runner import run
+
+    flown = campaign.fly(write(tmp_path, FAILING.format(system=failing_system)), out=str(tmp_path), figures=False,
+                         scheduler=separate_cluster[0])
+    failed = [r for r in flown.rows if r["status"] == "failed"]
+    assert [r["run"] for r in failed] == [r["run"] for r in flown.rows if r["Controller.fail_time"] == 1.0]
+    assert 0 < len(failed) < len(flown.rows)
+    for r in flown.rows:
+        # Each run's metrics are those of the same flight without the failure, as far as flown.
+        rows = run(failing_system, stop=2.0, step=0.1, overrides={
+            "Controller.k": 0.0, "Controller.mode": 1, "Controller.fail_time": 1e9, "F16.h_0": r["F16.h_0"]})
+        assert r["early_highest"] == float(rows["F16.h"][rows["time"] <= 0.5].max())
+        if r["status"] == "ok":
+            assert r["flown_until"] == 2.0 and r["error"] == ""
+            assert r["highest"] == float(rows["F16.h"].max()) and r["final_speed"] == float(rows["F16.vt"][-1])
+        else:
+            assert "ValueError('the controller gave up at t = 1.00 s')" in r["error"]
+            assert r["flown_until"] == 1.0
+            assert math.isnan(r["highest"]) and math.isnan(r["final_speed"])
+    with open(tmp_path / "runs.csv") as f:
+        table = {row["run"]: row for row in csv.DictReader(f)}
+    for r in failed:
+        row = table[str(r["run"])]
+        assert (row["status"], row["flown_until"], row["highest"]) == ("failed", "1.0", "nan")
+        assert float(row["early_highest"]) == r["early_highest"]
+
+
+def test_the_mission_metrics_of_a_flight_that_stopped_are_those_it_had_flown():
+    from flightfmu.runner import run
+    from flightfmu.vtol import mission_figures
+
+    c = campaign.load(os.path.join(ROOT, "campaigns", "ductedfan_mission.toml"), dist=os.path.join(ROOT, "dist"))
+    rows = run(dist("DuctedFanMission.ssp"), stop=120.0, step=0.01)
+    whole = {m.name: m(rows) for m in c.metrics}
+    t, phase = rows["time"], rows["Guidance.phase"]
+    touchdown = mission_figures(rows)["touchdown"]["time"]
+    landing = t[phase == phase.max()][0]  # every hover over, not yet down
+    assert landing < touchdown
+
+    def cut(time):
+        return {m.name: m.of_part(rows[t <= time]) for m in c.metrics}
+
+    assert cut(touchdown + 1.0) == whole
+    assert [v if k == "largest_hover_error" else math.isnan(v) for k, v in cut((landing + touchdown) / 2).items()] \
+        == [whole["largest_hover_error"], True, True]
+    assert all(math.isnan(v) for v in cut(float(t[phase == 7].mean())).values()), "during the third hover"
+
+
+def test_the_f16_path_move_at_the_wind_step_is_fixed_10_s_after_it():
+    from flightfmu.campaign.spec import Metric
+    from flightfmu.runner import run
+
+    rows = run(dist("F16PaperPath.ssp"), stop=40.0, step=0.01)
+    move, largest = (Metric(f, "f16_paper_path", {"figure": f}) for f in ("wind_step_path_move", "max_path_error"))
+    assert move.of_part(rows[rows["time"] <= 30.0]) == move(rows) and math.isnan(move.of_part(rows[rows["time"] < 30.0]))
+    assert math.isnan(largest.of_part(rows[rows["time"] <= 30.0]))
 
 
 GOOD = SHORT.split("[set]")[0]

@@ -45,9 +45,10 @@ each dispersion draws its value from a generator of the run's seed and its own n
 run's values, and hence its numbers, are the same on any cluster, with any number of workers
 or runs. The workers need only this package installed: the .ssp travels to them as bytes.
 
-Results in DIR: ``runs.csv`` and ``runs.parquet`` (run, seed, status, error, every dispersed
-``Component.variable``, every metric; a failed run has status ``failed`` and the runner's
-message, and the campaign goes on), ``metrics.png`` (a histogram of each metric) and
+Results in DIR: ``runs.csv`` and ``runs.parquet`` (run, seed, status, error, flown_until,
+every dispersed ``Component.variable``, every metric; a failed run has status ``failed``, the
+runner's message, ``flown_until`` the time of its last row and the metrics that its flight up
+to there fixes, NaN the others, and the campaign goes on), ``metrics.png`` (a histogram of each metric) and
 ``envelope.png`` (the trajectories' envelope, the worst run marked).
 
 The parts, one module each: :mod:`.spec` reads and checks the file and draws each run's

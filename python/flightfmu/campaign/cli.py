@@ -45,20 +45,30 @@ def throughput(flown) -> str:
             f"worker{'s' if flown.workers != 1 else ''}: {flown.runs_per_second:.2f} runs/s")
 
 
+def _range(values: list[float]) -> str:
+    return (f"{values[0]:.4g}" if len(values) == 1 else
+            f"{values[0]:.4g} to {values[-1]:.4g} (median {values[len(values) // 2]:.4g})")
+
+
 def summary(flown) -> str:
     """Each metric's range over the runs that flew, the failures and the warnings."""
     from .figures import worst_run
 
     lines = []
     ok = [r for r in flown.rows if r["status"] == "ok"]
+    failed = [r for r in flown.rows if r["status"] != "ok"]
     for m in flown.campaign.metrics:
         values = sorted(v for v in (r[m.name] for r in ok) if not math.isnan(v))
-        if values:
-            lines.append(f"  {m.name}: {values[0]:.4g} to {values[-1]:.4g} (median {values[len(values) // 2]:.4g})")
+        line = f"  {m.name}: {_range(values)}" if values else ""
+        before = sorted(v for v in (r[m.name] for r in failed) if not math.isnan(v))
+        if before:
+            line = (line + "; in" if line else f"  {m.name}: in") + \
+                f" {len(before)} failed run{'s' if len(before) != 1 else ''}, before the failure: {_range(before)}"
+        if line:
+            lines.append(line)
     worst = worst_run(flown)
     if worst is not None:
         lines.append(f"  worst run (largest {flown.campaign.worst}): run {worst}, seed {flown.rows[worst]['seed']}")
-    failed = [r for r in flown.rows if r["status"] != "ok"]
     for r in failed[:10]:
         error = r["error"].replace("\n", "\n    ")
         lines.append(f"  run {r['run']} {r['status']}: {error}")

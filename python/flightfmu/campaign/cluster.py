@@ -28,8 +28,8 @@ from .worker import unpacked_system
 
 @dataclass
 class Flown:
-    """A flown campaign: one row per run (run, seed, status, error, the dispersed values by
-    Component.variable, the metrics), the runs' decimated trajectories by run number, and
+    """A flown campaign: one row per run (run, seed, status, error, flown_until: the time of
+    its last row, the dispersed values by Component.variable, the metrics), the runs' decimated trajectories by run number, and
     how long the runs took on how many workers."""
     campaign: Campaign
     rows: list[dict[str, Any]]
@@ -172,8 +172,8 @@ def _assemble(campaign: Campaign, plans, results: dict[int, dict], seconds: floa
     names = [m.name for m in campaign.metrics]
     for k, seed, values in plans:
         r = results[k]
-        rows.append({"run": k, "seed": seed, "status": r["status"], "error": r["error"], **values,
-                     **{n: r["metrics"].get(n, float("nan")) for n in names}})
+        rows.append({"run": k, "seed": seed, "status": r["status"], "error": r["error"],
+                     "flown_until": r["flown_until"], **values, **{n: r["metrics"].get(n, math.nan) for n in names}})
         if r["trajectory"] is not None:
             trajectories[k] = r["trajectory"]
         for w in r.get("warnings", []):

@@ -38,16 +38,22 @@ def histograms(flown: Flown, out: str) -> str:
     lines = math.ceil(len(metrics) / columns)
     fig, axes = plt.subplots(lines, columns, figsize=(4.5 * columns, 3.4 * lines), squeeze=False)
     for ax, metric in zip(axes.flat, metrics):
-        values = np.array([r[metric.name] for r in flown.rows if r["status"] == "ok"], dtype=float)
-        values = values[np.isfinite(values)]
-        ax.hist(values, bins=max(5, min(30, len(values) // 4)), color="tab:blue", alpha=0.8)
+        values, failed = (_finite(flown, metric.name, ok) for ok in (True, False))
+        bins = max(5, min(30, (len(values) + len(failed)) // 4))
+        if len(failed):
+            # A failed run's value, from its flight up to the failure, stacked in orange.
+            ax.hist([values, failed], bins=bins, stacked=True, color=["tab:blue", "tab:orange"], alpha=0.8,
+                    label=[f"{len(values)} runs", f"{len(failed)} failed later"])
+        else:
+            ax.hist(values, bins=bins, color="tab:blue", alpha=0.8)
         if worst is not None:
             value = flown.rows[worst][metric.name]
             if math.isfinite(value):
                 ax.axvline(value, color="r", lw=1.5, label=f"worst run {worst}: {value:.3g}")
-                ax.legend(fontsize=8)
             else:
                 ax.set_title(f"worst run {worst}: {value}", fontsize=8, color="r")
+        if worst is not None or len(failed):
+            ax.legend(fontsize=8)
         ax.set_xlabel(f"{metric.name} [{metric.unit}]" if metric.unit else metric.name)
         ax.set_ylabel("runs")
         ax.grid(True, alpha=0.3)
@@ -59,6 +65,12 @@ def histograms(flown: Flown, out: str) -> str:
     fig.savefig(path, dpi=100)
     plt.close(fig)
     return path
+
+
+def _finite(flown: Flown, name: str, ok: bool) -> np.ndarray:
+    """The finite values of metric `name` of the runs that flew (`ok`) or of those that failed."""
+    values = np.array([r[name] for r in flown.rows if (r["status"] == "ok") == ok], dtype=float)
+    return values[np.isfinite(values)]
 
 
 def _flown_and_failed(flown: Flown) -> tuple[list[int], list[int]]:
@@ -136,6 +148,10 @@ def ductedfan_envelope(flown: Flown, out: str) -> str:
     if speed and distance:
         ok = [r for r in flown.rows if r["status"] == "ok"]
         touchdown.scatter([r[distance] for r in ok], [r[speed] for r in ok], s=14, color="tab:blue", label="runs")
+        failed = [r for r in flown.rows if r["status"] != "ok" and math.isfinite(r[speed])]
+        if failed:
+            touchdown.scatter([r[distance] for r in failed], [r[speed] for r in failed], s=14, color="tab:orange",
+                              label=f"{len(failed)} failed after touchdown")
         if worst is not None:
             r = flown.rows[worst]
             touchdown.scatter([r[distance]], [r[speed]], s=40, color="r", label=f"worst: run {worst}")

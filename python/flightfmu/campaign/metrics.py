@@ -14,6 +14,13 @@ unit = "m"}`` (the unit only labels its histogram):
   waypoint during any hover flown by the stop time, :func:`flightfmu.vtol.mission_figures`),
   ``touchdown_speed``, ``touchdown_distance`` (from home); NaN when the vehicle never
   touched down.
+
+A run that failed has the metrics that its flight up to the failure fixes already, whatever
+would have come after (:func:`defined_by_part`), and NaN the others: ``max``, ``min``,
+``mean``, ``rms`` with a ``before`` the flight reached; the ducted-fan mission's touchdown
+speed and distance once it touched down, its largest hover error once every hover is over;
+the F-16's ``wind_step_path_move`` once 10 s after the wind step are flown. The others (a
+``final`` value, a whole flight's figure) are NaN.
 """
 
 from __future__ import annotations
@@ -24,6 +31,7 @@ import math
 import numpy as np
 
 from .. import paper_path, vtol
+from ..vtol import HOVER_PHASES
 
 
 def _window(rows: np.ndarray, column: str, after: float | None, before: float | None) -> np.ndarray:
@@ -79,6 +87,36 @@ def ductedfan_mission(rows, figure: str):
     if touchdown is None:
         return math.nan
     return touchdown["speed"] if figure == "touchdown_speed" else math.hypot(*touchdown["position"])
+
+
+def _flown_to(rows, before: float | None = None, **_) -> bool:
+    return before is not None and rows["time"][-1] >= before
+
+
+def _f16_part(rows, figure: str) -> bool:
+    # Only the path's move at the wind step lies in a window of its own: (20 s - 5 s, 20 s + 10 s].
+    return figure == "wind_step_path_move" and rows["time"][-1] >= paper_path.WIND_TIME + 10.0
+
+
+def _mission_part(rows, figure: str) -> bool:
+    if figure == "largest_hover_error":
+        # Every hover over: the phase went past the last one (a later hover could be the largest).
+        return bool(rows["Guidance.phase"].max() > HOVER_PHASES[-1])
+    # The first touchdown, once recorded, is the flight's.
+    return vtol.mission_figures(rows)["touchdown"] is not None
+
+
+# Whether the recorded part of a flight that stopped early fixes a metric: (rows, arguments) → bool.
+DEFINED_BY_PART = {
+    "max": _flown_to, "min": _flown_to, "mean": _flown_to, "rms": _flown_to, "final": lambda rows, **_: False,
+    "f16_paper_path": _f16_part, "ductedfan_mission": _mission_part,
+}
+
+
+def defined_by_part(function: str, arguments: dict, rows) -> bool:
+    """Whether `rows`, the recorded part of a run that failed, fix the value of metric
+    `function` with `arguments`: whether the whole flight would have given the same value."""
+    return len(rows) > 0 and DEFINED_BY_PART[function](rows, **arguments)
 
 
 METRICS = {

@@ -1,5 +1,8 @@
 """A campaign's table of runs as DIR/runs.csv and DIR/runs.parquet: one row per run with
-run, seed, status, error, every dispersed Component.variable and every metric."""
+run, seed, status, error, flown_until (the time of its last row: the stop time, or for a
+failed run the last communication point before the failure, whose metrics are those its flight
+up to there fixes, NaN the others; NaN when not a row was flown), every dispersed
+Component.variable and every metric."""
 
 from __future__ import annotations
 
@@ -11,7 +14,7 @@ from .cluster import Flown
 
 def columns(flown: Flown) -> list[str]:
     c = flown.campaign
-    return ["run", "seed", "status", "error"] + [d.target for d in c.dispersions] + [m.name for m in c.metrics]
+    return ["run", "seed", "status", "error", "flown_until"] + [d.target for d in c.dispersions] + [m.name for m in c.metrics]
 
 
 def write(flown: Flown, out: str) -> list[str]:

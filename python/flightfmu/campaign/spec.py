@@ -78,6 +78,13 @@ class Metric:
     def __call__(self, rows: np.ndarray) -> float:
         return float(metric_functions.METRICS[self.function](rows, **self.arguments))
 
+    def of_part(self, rows: np.ndarray) -> float:
+        """Its value from `rows`, the recorded part of a run that failed, when they fix it
+        (:func:`.metrics.defined_by_part`); else NaN."""
+        if not metric_functions.defined_by_part(self.function, self.arguments, rows):
+            return float("nan")
+        return self(rows)
+
 
 @dataclass
 class Campaign:
@@ -267,7 +274,10 @@ def check_system(campaign: Campaign, directory: str):
         spec = read_ssd(directory)
     except RunError as e:
         raise CampaignError(f"{where}: system {os.path.basename(campaign.system)}: {e}") from None
-    variables = {c.name: {v.name: v for v in read_model_description(c.source).modelVariables} for c in spec.components}
+    # Not validated, as the runner reads them: fmpy's validation refuses some other vendors'
+    # FMUs (pythonfmu's, for one) that run.
+    variables = {c.name: {v.name: v for v in read_model_description(c.source, validate=False).modelVariables}
+                 for c in spec.components}
 
     def variable(target: str, section: str):
         component, _, name = target.partition(".")

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import atexit
 import io
+import math
 import os
 import shutil
 import tempfile
@@ -48,30 +49,36 @@ def _local_directory() -> str:
 def fly(archive: bytes, digest: str, run_number: int, overrides: dict[str, Any], stop: float | None,
         step: float | None, metric_list: list, envelope: str | None) -> dict[str, Any]:
     """Flies one run with `overrides` and computes its metrics (and, for an `envelope`
-    figure, its decimated trajectory). A run the runner stops is returned with status
-    ``failed``, the runner's message and its trajectory up to the failure; so is one whose
-    metric cannot be computed. The
-    runner's warnings come back with the result (a worker's own output goes to its log)."""
-    result: dict[str, Any] = {"run": run_number, "status": "ok", "error": "", "metrics": {}, "trajectory": None}
+    figure, its decimated trajectory); ``flown_until`` is the time of its last row. A run the
+    runner stops is returned with status ``failed``, the runner's message, the metrics its
+    flight up to the failure fixes (:meth:`.spec.Metric.of_part`, NaN the others) and its
+    trajectory up to the failure. A metric that cannot be computed is NaN, and the run
+    ``failed`` with the reason. The runner's warnings come back with the result (a worker's
+    own output goes to its log)."""
+    result: dict[str, Any] = {"run": run_number, "status": "ok", "error": "", "metrics": {}, "trajectory": None,
+                              "flown_until": math.nan}
+    complete = True
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", RunWarning)
         try:
             rows = run(unpacked_system(archive, digest), stop=stop, step=step, overrides=overrides)
         except RunError as e:
-            rows = None
+            rows, complete = e.results, False
             result.update(status="failed", error=str(e))
-            # The flight up to the failure, for the envelope figure.
-            if envelope is not None and e.results is not None and len(e.results) > 1:
-                result["trajectory"] = metrics.trajectory(envelope, e.results)
     result["warnings"] = [str(w.message) for w in caught if issubclass(w.category, RunWarning)]
-    if rows is None:
+    if rows is None or len(rows) == 0:
         return result
+    result["flown_until"] = float(rows["time"][-1])
+    problems = []
     for metric in metric_list:
         try:
-            result["metrics"][metric.name] = metric(rows)
+            result["metrics"][metric.name] = metric(rows) if complete else metric.of_part(rows)
         except Exception as e:  # noqa: BLE001 - a metric's failure is recorded with the run
-            return {**result, "status": "failed", "error": f"metric {metric.name}: {type(e).__name__}: {e}"}
-    if envelope is not None:
+            result["metrics"][metric.name] = math.nan
+            problems.append(f"metric {metric.name}: {type(e).__name__}: {e}")
+    if problems:
+        result.update(status="failed", error="; ".join(([result["error"]] if result["error"] else []) + problems))
+    if envelope is not None and len(rows) > 1:
         result["trajectory"] = metrics.trajectory(envelope, rows)
     return result
 
@@ -87,5 +94,5 @@ def fly_batch(archive: bytes, digest: str, runs: list[tuple[int, dict[str, Any]]
             results.append(fly(archive, digest, run_number, overrides, stop, step, metric_list, envelope))
         except Exception as e:  # noqa: BLE001 - recorded with the run
             results.append({"run": run_number, "status": "failed", "error": f"{type(e).__name__}: {e}",
-                            "metrics": {}, "trajectory": None, "warnings": []})
+                            "metrics": {}, "trajectory": None, "warnings": [], "flown_until": math.nan})
     return results
