@@ -71,12 +71,19 @@ impl Real for f64 {
         self.powf(n)
     }
     #[inline(always)]
-    fn clamp_re(self, lo: f64, hi: f64) -> Self {
-        self.clamp(lo, hi)
-    }
-    #[inline(always)]
     fn abs_symmetric(self) -> Self {
         self.abs()
+    }
+    /// As `f64::clamp` (a NaN stays NaN), in two steps that compile to `maxsd`, `minsd`
+    /// rather than branches.
+    #[inline(always)]
+    fn clamp_re(self, lo: f64, hi: f64) -> Self {
+        let above_lo = if self < lo { lo } else { self };
+        if above_lo > hi {
+            hi
+        } else {
+            above_lo
+        }
     }
 }
 

@@ -93,13 +93,14 @@ impl Axis {
         match self.spacing {
             Spacing::Uniform { first, inv_step } => {
                 let s = (x - first) * inv_step;
-                // The cast truncates, which is the floor for s >= 0, and saturates negative
-                // and NaN values to 0: segment 0 is where those belong anyway. (Cheaper than
-                // f64::floor, a library call on baseline x86-64.)
-                let index = (s.re() as usize).min(last);
+                // Clamped to the segments first (a NaN to 0: segment 0 is where negative and
+                // NaN values belong anyway), then truncated, which is the floor for s >= 0.
+                // (Cheaper than f64::floor, a library call on baseline x86-64, and than a
+                // saturating cast to usize; a u32 holds every index.)
+                let index = s.re().max(0.0).min(last as f64) as u32;
                 Segment {
-                    index,
-                    frac: s - index as f64,
+                    index: index as usize,
+                    frac: s - f64::from(index),
                 }
             }
             Spacing::Breakpoints(points) => {
