@@ -287,9 +287,9 @@ pub fn air_angles<T: Real>(v_air: &Vector3<T>) -> (T, T, T) {
     }
     let uw = uw2.sqrt();
     let vt = (uw * uw + v_air.y * v_air.y).sqrt();
-    let alpha = v_air.z.atan2(v_air.x);
+    let alpha = v_air.z.atan2_fast(v_air.x);
     // beta = asin(v / vt), as an atan2: no domain to leave by rounding, and cheaper here.
-    let beta = v_air.y.atan2(uw);
+    let beta = v_air.y.atan2_fast(uw);
     (vt, alpha, beta)
 }
 
