@@ -104,14 +104,39 @@ def test_two_workers_give_the_same_rows(short, one_worker):
     assert campaign.fly(short, workers=2).rows == one_worker[0].rows
 
 
-def test_a_run_is_the_runner_run_with_its_values(short, one_worker):
+def test_every_run_is_the_runner_run_with_its_values(short, one_worker):
+    # On one worker, runs 1 to 3 are flown in the FMUs' libraries loaded for run 0.
     from flightfmu import paper_path
     from flightfmu.runner import run
 
-    r = one_worker[0].rows[2]
-    values = {k: r[k] for k in ("Wind.step_speed", "Wind.step_from", "F16.h_0", "F16.xcg", "Sensors.seed")}
-    rows = run(dist("F16PaperPath.ssp"), stop=3.0, step=0.01, overrides={"Wind.step_time": 1.0, **values})
-    assert paper_path.figures(rows)["max_path_error"] == r["max_path_error"]
+    for r in one_worker[0].rows:
+        values = {k: r[k] for k in ("Wind.step_speed", "Wind.step_from", "F16.h_0", "F16.xcg", "Sensors.seed")}
+        rows = run(dist("F16PaperPath.ssp"), stop=3.0, step=0.01, overrides={"Wind.step_time": 1.0, **values})
+        figures = paper_path.figures(rows)
+        assert (figures["max_path_error"], figures["rms_path_error"]) == (r["max_path_error"], r["rms_path_error"])
+        assert float(rows["F16.h"][rows["time"] >= 1.0].max()) == r["highest"]
+
+
+def test_a_system_flies_runs_in_its_loaded_libraries_as_the_runner_flies_each_alone():
+    from flightfmu.runner import RunError, System, run
+
+    ssp = dist("F16PaperPath.ssp")
+    values = [{"Wind.step_speed": 30.0, "F16.xcg": 0.3}, {"Wind.step_speed": -5.0},  # Wind refuses the second
+              {"Wind.step_speed": 10.0, "Sensors.seed": 5, "Wind.turbulence_w20": 7.7}]
+    alone = []
+    for v in values:
+        try:
+            alone.append(run(ssp, stop=2.0, step=0.01, overrides=v))
+        except RunError as e:
+            alone.append(str(e))
+    with System(ssp, keep_libraries=True) as system:
+        for v, theirs in zip(values * 2, alone * 2):
+            try:
+                rows = system.run(stop=2.0, step=0.01, overrides=v)
+            except RunError as e:
+                assert str(e) == theirs and "step_speed" in str(e)
+                continue
+            assert rows.dtype == theirs.dtype and rows.tobytes() == theirs.tobytes()
 
 
 def test_run_seeds_come_from_the_base_seed_alone(short):

@@ -1,7 +1,9 @@
-"""What runs on a worker: one run of a campaign. The system arrives as the bytes of its .ssp
+"""What runs on a worker: the runs of a campaign. The system arrives as the bytes of its .ssp
 (scattered once to the cluster) and is unpacked once per worker process, into the Dask
 worker's local directory (removed with the worker) or, outside a worker, a temporary one;
-nothing is read from a shared file system or from a copy of the repository."""
+nothing is read from a shared file system or from a copy of the repository. Its FMUs are
+unpacked and their libraries loaded once per worker thread (:class:`runner.System` with
+``keep_libraries``): each run instantiates them anew, as a run of the runner does."""
 
 from __future__ import annotations
 
@@ -16,10 +18,13 @@ import warnings
 import zipfile
 from typing import Any
 
-from ..runner import RunError, RunWarning, run
+from ..runner import RunError, RunWarning, System
 from . import metrics
 
 _unpacked: dict[str, str] = {}
+# The systems loaded and not flying, by digest: one is taken for a run and given back after
+# it, so that a worker of several threads flies as many at a time.
+_idle: dict[str, list[System]] = {}
 _lock = threading.Lock()
 
 
@@ -33,6 +38,31 @@ def unpacked_system(archive: bytes, digest: str) -> str:
                 z.extractall(directory)
             _unpacked[digest] = directory
         return _unpacked[digest]
+
+
+def _take(archive: bytes, digest: str) -> System:
+    with _lock:
+        idle = _idle.setdefault(digest, [])
+        if idle:
+            return idle.pop()
+    return System(unpacked_system(archive, digest), keep_libraries=True)
+
+
+def _give_back(digest: str, system: System):
+    if system.spoiled:  # an FMU returned fmi2Fatal: the next run gets a system of its own
+        system.close()
+        return
+    with _lock:
+        _idle.setdefault(digest, []).append(system)
+
+
+@atexit.register
+def _close_systems():
+    with _lock:
+        for systems in _idle.values():
+            for system in systems:
+                system.close(wait=True)  # threads started now would not be waited for
+        _idle.clear()
 
 
 def _local_directory() -> str:
@@ -61,7 +91,11 @@ def fly(archive: bytes, digest: str, run_number: int, overrides: dict[str, Any],
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", RunWarning)
         try:
-            rows = run(unpacked_system(archive, digest), stop=stop, step=step, overrides=overrides)
+            system = _take(archive, digest)
+            try:
+                rows = system.run(stop=stop, step=step, overrides=overrides)
+            finally:
+                _give_back(digest, system)
         except RunError as e:
             rows, complete = e.results, False
             result.update(status="failed", error=str(e))

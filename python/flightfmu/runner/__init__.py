@@ -13,6 +13,10 @@ Python::
                overrides={"Wind.step_speed": 20.0})
     rows["time"], rows["F16.vt"]          # a numpy structured array
 
+    with System("dist/F16OpenLoop.ssp", keep_libraries=True) as system:   # many runs, unpacked once
+        for speed in (10.0, 20.0):
+            rows = system.run(stop=60.0, step=0.01, overrides={"Wind.step_speed": speed})
+
 Any SSP whose system is a flat set of FMU components (ours or other vendors') runs: the
 SystemStructure.ssd (or another .ssd given as the path, or an unpacked SSP directory) with
 its components (``source`` relative to the SSD), connections between their variables (with an
@@ -33,7 +37,8 @@ from .cli import main
 from .errors import RunError, RunWarning
 from .master import ALGORITHMS, signal_flow_order
 from .recorder import write_csv
-from .simulation import run
+from .simulation import System, run
 from .ssd import read_ssd
 
-__all__ = ["ALGORITHMS", "RunError", "RunWarning", "main", "read_ssd", "run", "signal_flow_order", "write_csv"]
+__all__ = ["ALGORITHMS", "RunError", "RunWarning", "System", "main", "read_ssd", "run", "signal_flow_order",
+           "write_csv"]

@@ -86,8 +86,15 @@ class Component:
             self.new_warnings.append(text)
 
     def instantiate(self, callbacks: fmi2CallbackFunctions):
-        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzip_dir,
-                             modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=self.name)
+        """A new instance, in the library loaded before when it was kept (:meth:`free`), with
+        nothing of an earlier instance's messages and warnings."""
+        if self.fmu is None:
+            self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzip_dir,
+                                 modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=self.name)
+        self.messages.clear()
+        self.fatal = False
+        self.new_warnings.clear()
+        self.warned.clear()
         # Logging on, so that every FMU explains its failures; the runner filters (see above).
         self.call("fmi2Instantiate", lambda: self.fmu.instantiate(callbacks=callbacks, loggingOn=True))
 
@@ -144,9 +151,11 @@ class Component:
         self.new_warnings.clear()
 
     def report_repetitions(self):
+        """How often each warning came, once at the end of a run."""
         for text, count in self.warned.items():
             if count > 1:
                 warnings.warn(RunWarning(f"{self.name}: {text} (fmi2Warning, {count} times in all)"))
+        self.warned.clear()
 
     def error(self, what: str, since: int = 0) -> RunError:
         """A RunError for `what`, with the messages logged since serial number `since`: those of
@@ -183,19 +192,29 @@ class Component:
         return [s.decode("utf-8") if isinstance(s, bytes) else s
                 for s in self.call("fmi2GetString", lambda: self.fmu.getString(vrs))]
 
-    def free(self):
+    def free(self, keep_library: bool = False):
+        """Frees the instance and unloads its library, or, with `keep_library`, only frees the
+        instance, for the next :meth:`instantiate`. After fmi2Fatal nothing is called and the
+        library stays loaded (with the instance) until the process ends."""
         if self.fmu is None:
             return
         if self.fatal:
             self.fmu = None  # FMI 2.0 allows no call after fmi2Fatal, not even fmi2FreeInstance
             return
         try:
+            if keep_library:
+                if self.fmu.component is not None:
+                    self.fmu.fmi2FreeInstance(self.fmu.component)
+                    self.fmu.component = None
+                return
             if self.fmu.component is not None:
                 self.fmu.freeInstance()  # frees the library too
             else:
                 self.fmu.freeLibrary()
         except Exception:
-            pass
+            if keep_library:  # an instance that could not be freed: none of it is used again
+                self.fmu = None
+            return
         self.fmu = None
 
 

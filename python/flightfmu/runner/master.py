@@ -329,6 +329,7 @@ class Master:
     def set_up(self, start: float, stop: float, values: dict[str, list[tuple[Any, Any, str]]]):
         """Instantiates every component, sets up the experiment and sets the values of its
         parameters (those of its inputs wait for initialization mode)."""
+        self.latest = {n: {} for n in self.components}
         for comp in self.order:
             comp.time = start
             comp.instantiate(self.callbacks)
@@ -388,8 +389,15 @@ class Master:
         for comp in self.order:
             comp.call("fmi2Terminate", comp.fmu.terminate)
 
-    def free(self):
-        """Frees every instance, after reporting how often each of its warnings came."""
+    def free(self, keep_libraries: bool = False):
+        """Frees every instance (and unloads its library, unless `keep_libraries`: then the
+        components can be instantiated again, for another run), after reporting how often each
+        of its warnings came."""
         for c in self.components.values():
             c.report_repetitions()
-            c.free()
+            c.free(keep_libraries)
+
+    @property
+    def fatal(self) -> bool:
+        """Whether a component returned fmi2Fatal: its instance can never be freed."""
+        return any(c.fatal for c in self.components.values())

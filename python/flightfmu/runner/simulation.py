@@ -34,41 +34,95 @@ def run(ssp_path: str, stop: float | None = None, step: float | None = None, alg
     before the first row writes nothing."""
     if algorithm not in ALGORITHMS:
         raise RunError(f"algorithm {algorithm!r}: choose {' or '.join(ALGORITHMS)}")
-    work_dir = tempfile.mkdtemp(prefix="flightfmu-run-")
-    master = None
+    system = System(ssp_path)
     try:
-        if os.path.isfile(ssp_path) and zipfile.is_zipfile(ssp_path):
-            try:
-                with zipfile.ZipFile(ssp_path) as z:
-                    z.extractall(os.path.join(work_dir, "ssp"))
-            except (zipfile.BadZipFile, OSError) as e:
-                raise RunError(f"cannot unpack {ssp_path}: {e}") from None
-            spec = read_ssd(os.path.join(work_dir, "ssp"))
-        elif os.path.exists(ssp_path):
-            spec = read_ssd(ssp_path)
-        else:
-            raise RunError(f"{ssp_path} does not exist")
+        return system.run(stop, step, algorithm, overrides, record, start, progress, out)
+    finally:
+        system.close()
+
+
+class System:
+    """An SSP unpacked, its SSD read and its FMUs unpacked once, for one run or many: each run
+    instantiates every FMU anew (fmi2Instantiate to fmi2FreeInstance, as :func:`run` does),
+    and with `keep_libraries` in the libraries loaded for the first run, so that the runs after
+    it skip unpacking, reading the model descriptions and loading the libraries, a fifth of
+    a short flight's time. :meth:`close` frees the rest."""
+
+    def __init__(self, ssp_path: str, keep_libraries: bool = False):
+        self.keep_libraries = keep_libraries
+        self.work_dir = tempfile.mkdtemp(prefix="flightfmu-run-")
+        self.master: Master | None = None
+        try:
+            if os.path.isfile(ssp_path) and zipfile.is_zipfile(ssp_path):
+                try:
+                    with zipfile.ZipFile(ssp_path) as z:
+                        z.extractall(os.path.join(self.work_dir, "ssp"))
+                except (zipfile.BadZipFile, OSError) as e:
+                    raise RunError(f"cannot unpack {ssp_path}: {e}") from None
+                self.spec = read_ssd(os.path.join(self.work_dir, "ssp"))
+            elif os.path.exists(ssp_path):
+                self.spec = read_ssd(ssp_path)
+            else:
+                raise RunError(f"{ssp_path} does not exist")
+            self.path = ssp_path
+            self.master = Master(self.spec, self.work_dir)
+        except BaseException:
+            self.close()
+            raise
+
+    @property
+    def spoiled(self) -> bool:
+        """Whether an FMU returned fmi2Fatal in a run: its instance is never freed, so the
+        system flies no more runs (a fresh one does)."""
+        return self.master is None or self.master.fatal
+
+    def run(self, stop: float | None = None, step: float | None = None, algorithm: str = "gauss-seidel",
+            overrides: dict[str, Any] | Iterable[str] | None = None, record: Iterable[str] | None = None,
+            start: float | None = None, progress: bool = False, out: str | None = None) -> np.ndarray:
+        """One run, as :func:`run` describes it."""
+        if algorithm not in ALGORITHMS:
+            raise RunError(f"algorithm {algorithm!r}: choose {' or '.join(ALGORITHMS)}")
+        if self.spoiled:
+            raise RunError(f"{self.path}: an FMU returned fmi2Fatal in an earlier run; fly a new System")
+        spec, master = self.spec, self.master
         start = start if start is not None else (spec.start_time or 0.0)
         stop = stop if stop is not None else spec.stop_time
         step = step if step is not None else spec.step_size
         if stop is None or step is None:
-            raise RunError(f"{ssp_path} has no default {'stop time' if stop is None else 'step size'}: give it")
+            raise RunError(f"{self.path} has no default {'stop time' if stop is None else 'step size'}: give it")
         if not (math.isfinite(start) and math.isfinite(stop) and stop > start and step > 0):
             raise RunError(f"start {start}, stop {stop}, step {step}: need start < stop and step > 0")
-        master = Master(spec, work_dir)
         try:
-            rows = simulate(master, start, stop, step, algorithm, parse_overrides(overrides), record, progress)
-        except RunError as e:
-            if out is not None and e.results is not None and len(e.results):
-                write_csv(e.results, out)
-            raise
-        if out is not None:
-            write_csv(rows, out)
-        return rows
-    finally:
-        if master is not None:
-            master.free()
-        remove_in_background(work_dir)
+            try:
+                rows = simulate(master, start, stop, step, algorithm, parse_overrides(overrides), record, progress)
+            except RunError as e:
+                if out is not None and e.results is not None and len(e.results):
+                    write_csv(e.results, out)
+                raise
+            if out is not None:
+                write_csv(rows, out)
+            return rows
+        finally:
+            master.free(self.keep_libraries)
+
+    def close(self, wait: bool = False):
+        """Unloads the libraries and removes the unpacked files (on a thread of its own,
+        unless `wait`)."""
+        if self.master is not None:
+            self.master.free()
+            self.master = None
+        if self.work_dir is not None:
+            if wait:
+                shutil.rmtree(self.work_dir, ignore_errors=True)
+            else:
+                remove_in_background(self.work_dir)
+            self.work_dir = None
+
+    def __enter__(self) -> System:
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
 
 
 def remove_in_background(path: str):
