@@ -20,7 +20,8 @@ this; nothing here is asserted).
   campaign by default), and the CPU a run took in the workers and in the scheduler and
   client's process (which the load of other processes changes much less than the rate).
 
-Each figure is the least of `--repeat` runs: other processes only ever add time.
+Each figure is the least of `--repeat` runs (the campaigns' rate the highest: each a
+campaign on a cluster of its own): other processes only ever add time.
 """
 
 from __future__ import annotations
@@ -200,13 +201,15 @@ def jsbsim_f16(steps: int = 6000) -> tuple[float, float]:
 
 # --- Campaigns --------------------------------------------------------------------------------
 
-def campaign_rate(path: str, dist: str, workers: int, runs: int):
-    """The campaign `path` (`runs` of its runs) flown on a local cluster of `workers`
-    processes: its runs per second (flightfmu.campaign: the cluster's start is not counted)
-    and CPU per run (`Flown.worker_cpu`, `Flown.client_cpu`)."""
+def campaign_rate(path: str, dist: str, workers: int, runs: int, repeat: int):
+    """The campaign `path` (`runs` of its runs) flown `repeat` times on a local cluster of
+    `workers` processes: the flight of most runs per second (flightfmu.campaign: the
+    cluster's start is not counted), with its CPU per run (`Flown.worker_cpu`,
+    `Flown.client_cpu`)."""
     from . import campaign
 
-    return campaign.fly(path, runs=runs, workers=workers, dist=dist, progress=False)
+    flights = [campaign.fly(path, runs=runs, workers=workers, dist=dist, progress=False) for _ in range(repeat)]
+    return max(flights, key=lambda flown: flown.runs_per_second)
 
 
 def campaign_cpu(flown) -> str:
@@ -307,9 +310,10 @@ def main(argv: list[str] | None = None) -> int:
 
     say("campaigns")
     name = os.path.basename(args.campaign)
-    one, two = (campaign_rate(args.campaign, args.dist, workers, args.campaign_runs) for workers in (1, 2))
+    one, two = (campaign_rate(args.campaign, args.dist, workers, args.campaign_runs, args.repeat) for workers in (1, 2))
     rows.append((f"campaign `{name}`, 1 worker", f"{one.runs_per_second:.2f} runs/s",
-                 f"{args.campaign_runs} runs on a local Dask cluster, its start not counted; {campaign_cpu(one)}"))
+                 f"{args.campaign_runs} runs on a local Dask cluster, its start not counted, the best of "
+                 f"{args.repeat}; {campaign_cpu(one)}"))
     rows.append((f"campaign `{name}`, 2 workers", f"{two.runs_per_second:.2f} runs/s",
                  f"{two.runs_per_second / one.runs_per_second:.2f}x one worker; {campaign_cpu(two)}"))
     print(table(rows))
