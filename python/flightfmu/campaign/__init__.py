@@ -14,6 +14,9 @@ Python::
     flown = campaign.fly("campaigns/f16_paper_path.toml", out="out/campaign", runs=20, workers=2)
     flown.rows[0]["max_path_error"], flown.runs_per_second
 
+(in a script, under ``if __name__ == "__main__":``: a local cluster's workers are Python
+processes started by multiprocessing's spawn, which imports the script again).
+
 A campaign file (TOML)::
 
     description = "what it flies"

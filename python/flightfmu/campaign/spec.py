@@ -243,6 +243,9 @@ def _metric(name: str, spec, fail) -> Metric:
     problem = metric_functions.check(function, arguments)
     if problem:
         fail(f"metrics.{name}: {problem}")
+    after, before = arguments.get("after"), arguments.get("before")
+    if after is not None and before is not None and not after <= before:
+        fail(f"metrics.{name}: after = {after!r} is past before = {before!r}: the window holds no sample")
     return Metric(name, function, arguments, unit)
 
 
@@ -302,6 +305,14 @@ def check_system(campaign: Campaign, directory: str):
     for d in campaign.dispersions:
         kinds = {"seed": ("Integer",), "choice": ()}.get(d.kind, ("Real",))
         settable(d.target, f"disperse.{d.target}", kinds)
+    start = spec.start_time or 0.0
+    stop = campaign.stop if campaign.stop is not None else spec.stop_time
     for m in campaign.metrics:
         for column in metric_functions.columns_needed(m.function, m.arguments):
             variable(column, f"metrics.{m.name}")
+        # A window outside the flight would fail every run's metric: say so before any run.
+        after, before = m.arguments.get("after"), m.arguments.get("before")
+        if stop is not None and after is not None and after > stop:
+            raise CampaignError(f"{where}: metrics.{m.name}: after = {after!r} is past the stop time, {stop:g} s")
+        if before is not None and before < start:
+            raise CampaignError(f"{where}: metrics.{m.name}: before = {before!r} is before the start time, {start:g} s")
