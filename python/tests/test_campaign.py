@@ -314,6 +314,43 @@ def test_the_f16_path_move_at_the_wind_step_is_fixed_10_s_after_it():
     assert math.isnan(largest.of_part(rows[rows["time"] <= 30.0]))
 
 
+def test_ctrl_c_keeps_the_runs_that_came_back(short, tmp_path):
+    import signal
+    import threading
+
+    env = dict(os.environ, PYTHONPATH=os.path.join(ROOT, "python"))
+    p = subprocess.Popen([sys.executable, "-m", "flightfmu.campaign", short, "--out", str(tmp_path), "--runs", "60",
+                          "--workers", "1", "--no-figures"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
+    seen, came = [], threading.Event()
+
+    def read_bar():  # the progress bar, redrawn with a carriage return
+        text = ""
+        while chunk := p.stderr.read1(4096).decode():
+            text += chunk
+            if re.search(r"\] [1-9][0-9]*/60 runs", text):
+                came.set()
+        seen.append(text)
+
+    reader = threading.Thread(target=read_bar)
+    reader.start()
+    try:
+        assert came.wait(timeout=300), "no run came back"
+        p.send_signal(signal.SIGINT)
+        out = p.communicate(timeout=120)[0].decode()
+    finally:
+        p.kill()
+        reader.join()
+    assert p.returncode == 130, seen
+    assert re.search(r"interrupted: [0-9]+ of 60 runs came back", seen[0]), seen
+    with open(tmp_path / "runs.csv") as f:
+        rows = list(csv.DictReader(f))
+    done = [r for r in rows if r["status"] == "ok"]
+    assert len(rows) == 60 and 0 < len(done) < 60 and f"{len(done)} runs (0 failed)" in out
+    assert {r["status"] for r in rows} == {"ok", "interrupted"}
+    for r in rows:
+        assert (float(r["max_path_error"]) > 0) if r["status"] == "ok" else (r["max_path_error"] == "nan")
+
+
 GOOD = SHORT.split("[set]")[0]
 
 

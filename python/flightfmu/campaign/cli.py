@@ -36,12 +36,18 @@ def main(argv: list[str] | None = None) -> int:
     if not args.quiet:
         print(summary(flown))
         print(f"results and figures in {os.path.abspath(args.out)}")
+    if flown.interrupted:
+        done = sum(r["status"] != "interrupted" for r in flown.rows)
+        print(f"interrupted: {done} of {len(flown.rows)} runs came back; runs.csv has the others with status "
+              "interrupted", file=sys.stderr)
+        return 130
     # Some failed runs are results; none flown is a campaign that could not fly.
     return 1 if flown.failed == len(flown.rows) else 0
 
 
 def throughput(flown) -> str:
-    return (f"{len(flown.rows)} runs ({flown.failed} failed) in {flown.seconds:.1f} s on {flown.workers} "
+    done = sum(r["status"] != "interrupted" for r in flown.rows)
+    return (f"{done} runs ({flown.failed} failed) in {flown.seconds:.1f} s on {flown.workers} "
             f"worker{'s' if flown.workers != 1 else ''}: {flown.runs_per_second:.2f} runs/s")
 
 
@@ -56,7 +62,7 @@ def summary(flown) -> str:
 
     lines = []
     ok = [r for r in flown.rows if r["status"] == "ok"]
-    failed = [r for r in flown.rows if r["status"] != "ok"]
+    failed = [r for r in flown.rows if r["status"] not in ("ok", "interrupted")]
     for m in flown.campaign.metrics:
         values = sorted(v for v in (r[m.name] for r in ok) if not math.isnan(v))
         line = f"  {m.name}: {_range(values)}" if values else ""

@@ -41,14 +41,17 @@ class Flown:
     # (the client; on a local cluster also its scheduler and the workers' nannies).
     worker_cpu: float = math.nan
     client_cpu: float = math.nan
+    # Stopped (Ctrl-C) before every run came back: those that did not have status "interrupted".
+    interrupted: bool = False
 
     @property
     def runs_per_second(self) -> float:
-        return len(self.rows) / self.seconds
+        return sum(r["status"] != "interrupted" for r in self.rows) / self.seconds
 
     @property
     def failed(self) -> int:
-        return sum(r["status"] != "ok" for r in self.rows)
+        """The runs that came back failed or were lost."""
+        return sum(r["status"] not in ("ok", "interrupted") for r in self.rows)
 
 
 # A local cluster's own periodic work, made rare: its runs take a fraction of a second each and
@@ -131,14 +134,18 @@ def fly(campaign: Campaign, runs: int | None = None, workers: int | None = None,
             futures = client.map(fly_batch, [shared] * len(tasks), [digest] * len(tasks), tasks, stop=campaign.stop,
                                  step=campaign.step, metric_list=campaign.metrics, envelope=campaign.envelope,
                                  pure=False)
-            results = _gather(futures, tasks, runs, progress, started)
+            results, interrupted = _gather(futures, tasks, runs, progress, started)
             seconds = time.monotonic() - started
-            worker_cpu, client_cpu = (b - a for a, b in zip(cpu, _cpu(client)))
+            if interrupted:  # what came back is kept; the rest is not waited for
+                client.cancel(futures)
+                worker_cpu = client_cpu = math.nan
+            else:
+                worker_cpu, client_cpu = (b - a for a, b in zip(cpu, _cpu(client)))
     finally:
         if cluster is not None:
             cluster.close()
     flown = _assemble(campaign, plans, results, seconds, n_workers)
-    flown.worker_cpu, flown.client_cpu = worker_cpu, client_cpu
+    flown.worker_cpu, flown.client_cpu, flown.interrupted = worker_cpu, client_cpu, interrupted
     return flown
 
 
@@ -147,31 +154,37 @@ def _cpu(client) -> tuple[float, float]:
     return sum(client.run(time.process_time).values()), time.process_time()
 
 
-def _gather(futures, tasks: list[list], runs: int, progress: bool, started: float) -> dict[int, dict]:
+def _gather(futures, tasks: list[list], runs: int, progress: bool, started: float) -> tuple[dict[int, dict], bool]:
+    """The results by run number as they come, and whether Ctrl-C stopped the waiting."""
     from distributed import as_completed
 
     bar = Bar(progress, runs, started)
     results: dict[int, dict] = {}
     index = {f.key: i for i, f in enumerate(futures)}
-    for future, batch in as_completed(futures, with_results=True, raise_errors=False):
-        if future.status == "finished":
-            results.update((r["run"], r) for r in batch)
-        else:  # the task itself failed: its worker died, or the cluster lost it
-            error = future.exception()
-            for k, _ in tasks[index[future.key]]:
-                results[k] = {"run": k, "status": "lost", "error": f"{type(error).__name__}: {error}", "metrics": {},
-                              "trajectory": None, "warnings": [], "flown_until": math.nan}
-        future.release()
-        bar.update(len(results), sum(r["status"] != "ok" for r in results.values()))
+    try:
+        for future, batch in as_completed(futures, with_results=True, raise_errors=False):
+            if future.status == "finished":
+                results.update((r["run"], r) for r in batch)
+            else:  # the task itself failed: its worker died, or the cluster lost it
+                error = future.exception()
+                for k, _ in tasks[index[future.key]]:
+                    results[k] = {"run": k, "status": "lost", "error": f"{type(error).__name__}: {error}",
+                                  "metrics": {}, "trajectory": None, "warnings": [], "flown_until": math.nan}
+            future.release()
+            bar.update(len(results), sum(r["status"] != "ok" for r in results.values()))
+    except KeyboardInterrupt:
+        bar.close()
+        return results, True
     bar.close()
-    return results
+    return results, False
 
 
 def _assemble(campaign: Campaign, plans, results: dict[int, dict], seconds: float, workers: int) -> Flown:
     rows, trajectories, warnings = [], {}, {}
     names = [m.name for m in campaign.metrics]
     for k, seed, values in plans:
-        r = results[k]
+        r = results.get(k) or {"status": "interrupted", "error": "not flown: the campaign was interrupted",
+                               "flown_until": math.nan, "metrics": {}, "trajectory": None}
         rows.append({"run": k, "seed": seed, "status": r["status"], "error": r["error"],
                      "flown_until": r["flown_until"], **values, **{n: r["metrics"].get(n, math.nan) for n in names}})
         if r["trajectory"] is not None:
