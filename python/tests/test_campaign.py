@@ -336,7 +336,8 @@ def test_ctrl_c_keeps_the_runs_that_came_back(short, tmp_path):
     try:
         assert came.wait(timeout=300), "no run came back"
         p.send_signal(signal.SIGINT)
-        out = p.communicate(timeout=120)[0].decode()
+        p.wait(timeout=120)
+        out = p.stdout.read().decode()
     finally:
         p.kill()
         reader.join()
