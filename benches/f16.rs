@@ -4,6 +4,7 @@
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use flightfmu::fmi::{api, ffi, Log, Model, Values};
 use flightfmu::math::control::Servo;
+use flightfmu::math::state_space::StateSpace;
 use flightfmu::models::f16::dynamics::{evaluate, Airframe, Controls};
 use flightfmu::models::f16::fmu::{Inputs, TrimOutputs, Variables, VARIABLES};
 use flightfmu::models::f16::state_space::Aircraft;
@@ -251,21 +252,10 @@ fn benches(c: &mut Criterion) {
         let states = info.continuous_states();
         let vr = |name: &str| info.variable(name).unwrap().0 as u32;
         let knowns: Vec<u32> = (states.iter().map(|&(s, _)| s as u32))
-            .chain(
-                [
-                    "throttle_cmd",
-                    "elevator_cmd",
-                    "aileron_cmd",
-                    "rudder_cmd",
-                    "wind_n",
-                    "wind_e",
-                    "wind_d",
-                ]
-                .map(vr),
-            )
+            .chain(Aircraft::INPUTS.map(vr))
             .collect();
         let unknowns: Vec<u32> = (states.iter().map(|&(_, d)| d as u32))
-            .chain(flightfmu::models::f16::state_space::OUTPUTS.map(vr))
+            .chain(Aircraft::OUTPUTS.map(vr))
             .collect();
         let mut column = vec![0.0; unknowns.len()];
         c.bench_function(

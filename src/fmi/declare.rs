@@ -169,6 +169,18 @@ impl FieldType for String {
 }
 
 /// A struct whose fields are variables, declared with [`crate::variables!`].
+/// The names of `variables` (a [`Group`]'s), as an array of `N` in a constant.
+pub const fn names_of<const N: usize>(variables: &[Variable]) -> [&'static str; N] {
+    assert!(variables.len() == N, "not N variables");
+    let mut names = [""; N];
+    let mut i = 0;
+    while i < N {
+        names[i] = variables[i].name;
+        i += 1;
+    }
+    names
+}
+
 pub trait Group: Sized {
     /// The variables, in the order of the fields.
     const VARIABLES: &'static [Variable];

@@ -1,11 +1,15 @@
-//! Directional derivatives and the exact ModelStructure of a model written as one function
-//! of its knowns (continuous states, then Real inputs) to its unknowns (state derivatives,
-//! then outputs), as [`crate::math::jacobian`] differentiates it: the map between the FMU's
-//! value references and the positions in those vectors, by the variables' names.
+//! A model whose Model Exchange is a state-space plant ([`StateSpace`]): the map between the
+//! FMU's value references and the positions in the plant's vectors, by the variables' names,
+//! and what the layer's Model Exchange calls need of the plant through it: the inputs, the
+//! derivatives, the outputs and locals, the directional derivatives and the exact
+//! ModelStructure. The knowns are the continuous states then the Real inputs, the unknowns
+//! the state derivatives then the outputs.
 
 use super::description::ModelInfo;
+use super::values::Values;
+use crate::math::state_space::StateSpace;
 
-/// Where a value reference sits in a model's (states, inputs) and (derivatives, outputs).
+/// Where a value reference sits in a plant's (states, inputs) and (derivatives, outputs).
 pub struct StateSpaceMap {
     /// Per value reference: its position among the knowns, if it is one.
     known: Vec<Option<usize>>,
@@ -13,6 +17,12 @@ pub struct StateSpaceMap {
     unknown: Vec<Option<usize>>,
     knowns: usize,
     unknowns: usize,
+    /// The value references of the states, the derivatives, the inputs, the outputs, in the
+    /// plant's order.
+    states: Vec<u32>,
+    derivatives: Vec<u32>,
+    inputs: Vec<u32>,
+    outputs: Vec<u32>,
 }
 
 impl StateSpaceMap {
@@ -27,6 +37,11 @@ impl StateSpaceMap {
         let n = info.variables.len();
         let (mut known, mut unknown) = (vec![None; n], vec![None; n]);
         let continuous = info.continuous_states();
+        let vr = |name: &str| {
+            info.variable(name)
+                .unwrap_or_else(|| panic!("{} has no variable {name}", info.identifier))
+                .0
+        };
         assert_eq!(
             continuous.len(),
             states.len(),
@@ -42,28 +57,105 @@ impl StateSpaceMap {
             known[state] = Some(i);
             unknown[derivative] = Some(i);
         }
-        let vr = |name: &str| {
-            info.variable(name)
-                .unwrap_or_else(|| panic!("{} has no variable {name}", info.identifier))
-                .0
-        };
         for (j, name) in inputs.iter().enumerate() {
             known[vr(name)] = Some(states.len() + j);
         }
         for (i, name) in outputs.iter().enumerate() {
             unknown[vr(name)] = Some(states.len() + i);
         }
+        let vrs = |names: &[&str]| names.iter().map(|n| vr(n) as u32).collect();
         StateSpaceMap {
             known,
             unknown,
             knowns: states.len() + inputs.len(),
             unknowns: states.len() + outputs.len(),
+            states: continuous.iter().map(|&(s, _)| s as u32).collect(),
+            derivatives: continuous.iter().map(|&(_, d)| d as u32).collect(),
+            inputs: vrs(inputs),
+            outputs: vrs(outputs),
         }
+    }
+
+    /// The map of `info`'s variables onto plant `P`'s vectors ([`StateSpaceMap::new`] with
+    /// the plant's names).
+    pub fn of<P, const NX: usize, const NU: usize, const NY: usize>(info: &ModelInfo) -> Self
+    where
+        P: StateSpace<NX, NU, NY>,
+    {
+        Self::new(info, &P::STATES, &P::INPUTS, &P::OUTPUTS)
+    }
+
+    /// The plant's input vector, read from `values`.
+    #[inline]
+    pub fn inputs<const NU: usize>(&self, values: &Values) -> [f64; NU] {
+        std::array::from_fn(|j| values.real(self.inputs[j]))
+    }
+
+    /// The state derivatives of `plant` at the states `x` and the inputs in `values`.
+    #[inline]
+    pub fn derivatives<P, const NX: usize, const NU: usize, const NY: usize>(
+        &self,
+        plant: &P,
+        x: &[f64; NX],
+        values: &Values,
+    ) -> [f64; NX]
+    where
+        P: StateSpace<NX, NU, NY>,
+    {
+        plant.evaluate(x, &self.inputs(values), None)
+    }
+
+    /// Writes into `values` the outputs of `plant` at the states `x` and the inputs in
+    /// `values`, and the states and their derivatives (outputs or locals).
+    pub fn write_outputs<P, const NX: usize, const NU: usize, const NY: usize>(
+        &self,
+        plant: &P,
+        x: &[f64; NX],
+        values: &mut Values,
+    ) where
+        P: StateSpace<NX, NU, NY>,
+    {
+        let (dx, y) = plant.derivatives_and_outputs(x, &self.inputs(values));
+        let written = (self.states.iter().zip(x))
+            .chain(self.derivatives.iter().zip(&dx))
+            .chain(self.outputs.iter().zip(&y));
+        for (&vr, &v) in written {
+            values.set_real(vr, v);
+        }
+    }
+
+    /// fmi2GetDirectionalDerivative of `plant` at the states `x` and the inputs in `values`:
+    /// `out[i] = Σ_j ∂unknowns[i]/∂knowns[j] · seed[j]`; `Err` names a reference that is not
+    /// a known. An unknown that is not one of the plant's (a discrete output, fixed after
+    /// initialization) has 0.
+    #[allow(clippy::too_many_arguments)]
+    pub fn directional<P, const NX: usize, const NU: usize, const NY: usize>(
+        &self,
+        plant: &P,
+        x: &[f64; NX],
+        values: &Values,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), String>
+    where
+        P: StateSpace<NX, NU, NY>,
+    {
+        let dz = self.direction(knowns, seed)?;
+        let (dx, du) = (
+            std::array::from_fn(|i| dz[i]),
+            std::array::from_fn(|j| dz[NX + j]),
+        );
+        let (dd, dy) = plant.directional(x, &self.inputs(values), &dx, &du);
+        let along: Vec<f64> = dd.iter().chain(&dy).copied().collect();
+        self.pick(unknowns, &along, out);
+        Ok(())
     }
 
     /// The direction in the knowns of `seed` on the value references `knowns` (a reference
     /// given twice adds its seeds); `Err` names a reference that is not a known.
-    pub fn direction(&self, knowns: &[u32], seed: &[f64]) -> Result<Vec<f64>, String> {
+    fn direction(&self, knowns: &[u32], seed: &[f64]) -> Result<Vec<f64>, String> {
         let mut dz = vec![0.0; self.knowns];
         for (&vr, &s) in knowns.iter().zip(seed) {
             match self.known.get(vr as usize).copied().flatten() {
@@ -77,7 +169,7 @@ impl StateSpaceMap {
     /// The derivatives of the unknowns `unknowns` out of `along`, the derivative of every
     /// unknown; an output that is not one of the function's (a discrete output, fixed after
     /// initialization) has 0.
-    pub fn pick(&self, unknowns: &[u32], along: &[f64], out: &mut [f64]) {
+    fn pick(&self, unknowns: &[u32], along: &[f64], out: &mut [f64]) {
         for (&vr, o) in unknowns.iter().zip(out) {
             *o = match self.unknown.get(vr as usize).copied().flatten() {
                 Some(i) => along[i],
@@ -87,10 +179,11 @@ impl StateSpaceMap {
     }
 
     /// The dependencies of every unknown (by value reference) on the knowns (value references,
-    /// sorted), from the sparsity `depends[unknown][known]` of the function's Jacobian.
-    pub fn dependencies<const N: usize>(&self, depends: &[[bool; N]]) -> Vec<(usize, Vec<usize>)> {
+    /// sorted), from the sparsity `depends[unknown][known]` of the plant's Jacobian
+    /// ([`StateSpace::sparsity`]).
+    pub fn dependencies(&self, depends: &[Vec<bool>]) -> Vec<(usize, Vec<usize>)> {
         assert!(
-            N == self.knowns && depends.len() == self.unknowns,
+            depends.len() == self.unknowns && depends.iter().all(|row| row.len() == self.knowns),
             "sparsity of the wrong shape"
         );
         let mut known_vr = vec![0; self.knowns];
@@ -102,7 +195,7 @@ impl StateSpaceMap {
         let mut result = Vec::new();
         for (vr, i) in self.unknown.iter().enumerate() {
             if let Some(i) = i {
-                let mut on: Vec<usize> = (0..N)
+                let mut on: Vec<usize> = (0..self.knowns)
                     .filter(|&j| depends[*i][j])
                     .map(|j| known_vr[j])
                     .collect();
@@ -112,4 +205,118 @@ impl StateSpaceMap {
         }
         result
     }
+}
+
+/// A model whose Model Exchange is that of a state-space plant ([`StateSpace`]): what it tells
+/// the layer. [`crate::plant_model_exchange!`] then writes the model's Model Exchange methods
+/// of [`super::Model`] (states, derivatives, outputs, directional derivatives), the same for
+/// every plant.
+pub trait PlantModel<const NX: usize, const NU: usize, const NY: usize> {
+    type Plant: StateSpace<NX, NU, NY>;
+
+    /// Where the model's variables sit in the plant's vectors.
+    fn state_space() -> &'static StateSpaceMap;
+
+    /// The plant, as the parameters configured it.
+    fn plant(&self) -> &Self::Plant;
+
+    /// The current continuous states.
+    fn state_vector(&self) -> [f64; NX];
+
+    /// Takes the continuous states `x` (the layer has checked they are finite); `Err` (a state
+    /// the model cannot even hold) leaves the model unchanged.
+    fn set_state_vector(&mut self, x: &[f64; NX]) -> Result<(), String>;
+
+    /// Refuses the current state, with the inputs in `values`, where the plant is not defined.
+    fn check_state(&self, values: &Values) -> Result<(), String>;
+
+    /// Writes into `values` the outputs of the current state and the inputs in `values`, and
+    /// the states and their derivatives.
+    fn write_plant_outputs(&self, values: &mut Values) {
+        Self::state_space().write_outputs(self.plant(), &self.state_vector(), values);
+    }
+
+    /// [`super::Model::derivatives`]: the `f64` evaluation of the plant's state-space function,
+    /// whose dual evaluations are the directional derivatives.
+    #[inline]
+    fn plant_derivatives(&self, values: &Values, dx: &mut [f64]) -> Result<(), String> {
+        self.check_state(values)?;
+        let map = Self::state_space();
+        dx.copy_from_slice(&map.derivatives(self.plant(), &self.state_vector(), values));
+        Ok(())
+    }
+
+    /// [`super::Model::compute_outputs`].
+    fn plant_outputs(&self, values: &mut Values) -> Result<(), String> {
+        self.check_state(values)?;
+        self.write_plant_outputs(values);
+        Ok(())
+    }
+
+    /// [`super::Model::directional_derivative`]: exact, by forward-mode automatic
+    /// differentiation of the plant's state-space function; in Co-Simulation the same partials
+    /// of the same equations at the current state.
+    fn plant_directional_derivative(
+        &self,
+        values: &Values,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), String> {
+        self.check_state(values)?;
+        let (map, x) = (Self::state_space(), self.state_vector());
+        map.directional(self.plant(), &x, values, unknowns, knowns, seed, out)
+    }
+}
+
+/// The Model Exchange methods of [`super::Model`] of a model that is a [`PlantModel`], inside
+/// its `impl Model`.
+#[macro_export]
+macro_rules! plant_model_exchange {
+    () => {
+        fn continuous_states(&self, x: &mut [f64]) {
+            x.copy_from_slice(&$crate::fmi::directional::PlantModel::state_vector(self));
+        }
+
+        fn set_continuous_states(
+            &mut self,
+            x: &[f64],
+            _values: &$crate::fmi::Values,
+        ) -> Result<(), String> {
+            let x = x.try_into().expect("the layer checked the length");
+            $crate::fmi::directional::PlantModel::set_state_vector(self, x)
+        }
+
+        fn derivatives(
+            &self,
+            _time: f64,
+            values: &$crate::fmi::Values,
+            dx: &mut [f64],
+        ) -> Result<(), String> {
+            $crate::fmi::directional::PlantModel::plant_derivatives(self, values, dx)
+        }
+
+        fn compute_outputs(
+            &self,
+            _time: f64,
+            values: &mut $crate::fmi::Values,
+        ) -> Result<(), String> {
+            $crate::fmi::directional::PlantModel::plant_outputs(self, values)
+        }
+
+        fn directional_derivative(
+            &self,
+            _time: f64,
+            values: &$crate::fmi::Values,
+            unknowns: &[u32],
+            knowns: &[u32],
+            seed: &[f64],
+            out: &mut [f64],
+        ) -> Result<(), String> {
+            $crate::fmi::directional::PlantModel::plant_directional_derivative(
+                self, values, unknowns, knowns, seed, out,
+            )
+        }
+    };
 }

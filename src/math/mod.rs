@@ -5,4 +5,5 @@ pub mod jacobian;
 pub mod real;
 pub mod rigid_body;
 pub mod rk4;
+pub mod state_space;
 pub mod table;

@@ -16,6 +16,7 @@ use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 use super::attitude::{quaternion_rate, Euler};
 use super::real::Real;
 use super::rk4::{rk4_step, substeps, OdeState};
+use crate::fmi::declare::{names_of, Group};
 use crate::variables;
 
 /// Position, velocity, attitude and rates of the body (in `f64`, or in dual numbers for
@@ -392,6 +393,10 @@ impl WindInput {
 /// How many outputs [`RigidBodyOutputs`] has.
 pub const BODY_OUTPUTS: usize = 21;
 
+/// The names of [`RigidBodyOutputs`], in its order (that of [`body_output_values`]).
+pub const BODY_OUTPUT_NAMES: [&str; BODY_OUTPUTS] =
+    names_of(<RigidBodyOutputs as Group>::VARIABLES);
+
 /// The values of [`RigidBodyOutputs`], in its order, in any scalar: body `x` with the
 /// air-relative velocity `v_air` (body axes) and the specific force `specific_force` (body
 /// axes).
@@ -464,6 +469,12 @@ impl RigidBodyOutputs {
 /// How many numbers of a plant's continuous state vector are the rigid body's.
 pub const BODY_STATES: usize = 13;
 
+/// The names of the rigid body's part of a continuous state vector (see [`body_from_states`]).
+pub const BODY_STATE_NAMES: [&str; BODY_STATES] = [
+    "pos_n", "pos_e", "h", "u_ground", "v_ground", "w_ground", "q0", "q1", "q2", "q3", "p", "q",
+    "r",
+];
+
 /// The rigid body's part of a continuous state vector, in this order: `pos_n`, `pos_e`, `h`
 /// (m; minus the NED down position), `u_ground`, `v_ground`, `w_ground` (the velocity over the
 /// ground in body axes, m/s), `q0..q3` (the attitude quaternion, scalar part first, of any
@@ -479,6 +490,16 @@ pub fn body_from_states<T: Real>(x: &[T]) -> (RigidBody<T>, Quaternion<T>) {
         omega: Vector3::new(x[10], x[11], x[12]),
     };
     (body, quaternion)
+}
+
+/// The rigid body's part of a continuous state vector (see [`body_from_states`]) of body
+/// `body` whose attitude an integrator carries as `quaternion`.
+#[inline]
+pub fn body_states<T: Real>(body: &RigidBody<T>, quaternion: &Quaternion<T>) -> [T; BODY_STATES] {
+    let (p, v, w, q) = (body.pos_ned, body.vel_body, body.omega, quaternion);
+    [
+        p.x, p.y, -p.z, v.x, v.y, v.z, q.w, q.i, q.j, q.k, w.x, w.y, w.z,
+    ]
 }
 
 /// `k` of the term `k (1 − |q|²) q` that restores the norm of a quaternion carried by an

@@ -1,6 +1,8 @@
 //! What both plants share for Model Exchange: the rigid body's continuous states, declared once
-//! (the states that are not outputs, and the `der(...)` of all 13), and the state vector's
-//! mapping to a [`RigidBody`] and its rates.
+//! (the states that are not outputs, and the `der(...)` of all 13), the attitude a state
+//! vector must hold, and the saved state with the attitude as the integrator carries it. The
+//! state vector's mapping to a [`RigidBody`] and its rates is the rigid body's
+//! ([`crate::math::rigid_body::body_from_states`], [`crate::math::rigid_body::body_state_rates`]).
 //!
 //! The rigid body's part of the state vector, in this order: `pos_n`, `pos_e`, `h` (m; `h` is
 //! minus the NED down position), `u_ground`, `v_ground`, `w_ground` (m/s: the velocity over the
@@ -12,24 +14,21 @@
 //! raw quaternion are `q̇ = ½ q ⊗ ω` (linear in q, so `|q|` times the unit quaternion's rate),
 //! plus the norm-restoring term `k (1 − |q|²) q`: with it `d|q|²/dt = 2k (1 − |q|²) |q|²`, so a
 //! norm error decays as `exp(−2k t)` instead of accumulating. `k` =
-//! [`NORM_RESTORING_RATE`] = 1/s: the error decays with a time constant of 0.5 s, and the
+//! [`rigid_body::NORM_RESTORING_RATE`] = 1/s: the error decays with a time constant of 0.5 s, and the
 //! eigenvalue −2/s it adds lies inside each plant's own band (the F-16's servos at −20 1/s,
 //! the ducted fan's ground contact and motor faster still), so it never makes the equations
 //! stiffer for an explicit integrator. On the unit sphere the term vanishes: there the
 //! derivatives are exactly Co-Simulation's.
 
-use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+use nalgebra::Quaternion;
 
+use crate::fmi::declare::{names_of, Group};
+use crate::fmi::Variable;
 use crate::math::rigid_body::{
-    self, Integrated, PlantState, RigidBody, RigidBodyRates, SAVED_BODY_LEN,
+    self, Integrated, PlantState, RigidBody, WindInput, BODY_OUTPUT_NAMES, SAVED_BODY_LEN,
 };
+use crate::math::state_space::names;
 use crate::variables;
-
-/// `k` of the norm-restoring term `k (1 − |q|²) q`, 1/s (see the module documentation).
-pub const NORM_RESTORING_RATE: f64 = 1.0;
-
-/// How many numbers of the state vector are the rigid body's.
-pub const BODY_STATES: usize = 13;
 
 /// Below this norm the four numbers are no attitude: refused (`|q|` stays near 1).
 const SMALLEST_NORM: f64 = 0.5;
@@ -88,88 +87,29 @@ variables! {
     }
 }
 
-/// The rigid body's 13 numbers of the state vector; `quaternion` is the attitude as the
-/// integrator carries it (the unit attitude in Co-Simulation).
-pub fn body_states(body: &RigidBody, quaternion: &Quaternion<f64>) -> [f64; BODY_STATES] {
-    let (p, v, w) = (body.pos_ned, body.vel_body, body.omega);
-    let q = quaternion;
-    [
-        p.x, p.y, -p.z, v.x, v.y, v.z, q.w, q.i, q.j, q.k, w.x, w.y, w.z,
-    ]
+/// The names of a plant's `N` inputs: its `C` commands (`commands`, its FMU's inputs), then
+/// the wind's.
+pub const fn plant_inputs<const C: usize, const N: usize>(
+    commands: &[Variable],
+) -> [&'static str; N] {
+    names(names_of::<C>(commands), names_of::<3>(WindInput::VARIABLES))
 }
 
-/// The rigid body (its attitude normalized) and the raw quaternion of the state vector's first
-/// 13 numbers, which the caller has checked are finite.
-pub fn body_from_states(x: &[f64]) -> Result<(RigidBody, Quaternion<f64>), String> {
-    let quaternion = Quaternion::new(x[6], x[7], x[8], x[9]);
-    let norm = quaternion.norm();
+/// The names of a plant's `N` outputs: the rigid body's, then its `O` own (`own`, its FMU's).
+pub const fn plant_outputs<const O: usize, const N: usize>(own: &[Variable]) -> [&'static str; N] {
+    names(BODY_OUTPUT_NAMES, names_of::<O>(own))
+}
+
+/// Refuses a state vector whose quaternion (its numbers 6 to 9, which the caller has checked
+/// are finite) is no attitude.
+pub fn check_attitude(x: &[f64]) -> Result<(), String> {
+    let norm = Quaternion::new(x[6], x[7], x[8], x[9]).norm();
     if norm < SMALLEST_NORM {
         return Err(format!(
             "the attitude quaternion (q0..q3) has norm {norm:.3e}: no attitude (it stays near 1)"
         ));
     }
-    let body = RigidBody {
-        pos_ned: Vector3::new(x[0], x[1], -x[2]),
-        vel_body: Vector3::new(x[3], x[4], x[5]),
-        attitude: UnitQuaternion::from_quaternion(quaternion),
-        omega: Vector3::new(x[10], x[11], x[12]),
-    };
-    Ok((body, quaternion))
-}
-
-/// The raw quaternion's rate: the unit attitude's rate `rates.attitude` scaled by `|q|` (the
-/// kinematics are linear in q), plus the norm-restoring term.
-pub fn quaternion_rate(rates: &RigidBodyRates, quaternion: &Quaternion<f64>) -> Quaternion<f64> {
-    let norm2 = quaternion.norm_squared();
-    rates.attitude * norm2.sqrt() + quaternion * (NORM_RESTORING_RATE * (1.0 - norm2))
-}
-
-/// The derivatives of the rigid body's 13 states.
-pub fn body_derivatives(
-    rates: &RigidBodyRates,
-    quaternion: &Quaternion<f64>,
-) -> [f64; BODY_STATES] {
-    let (p, v, w) = (rates.pos_ned, rates.vel_body, rates.omega);
-    let q = quaternion_rate(rates, quaternion);
-    [
-        p.x, p.y, -p.z, v.x, v.y, v.z, q.w, q.i, q.j, q.k, w.x, w.y, w.z,
-    ]
-}
-
-impl RigidBodyStates {
-    pub fn of(body: &RigidBody, quaternion: &Quaternion<f64>) -> Self {
-        let x = body_states(body, quaternion);
-        RigidBodyStates {
-            u_ground: x[3],
-            v_ground: x[4],
-            w_ground: x[5],
-            q0: x[6],
-            q1: x[7],
-            q2: x[8],
-            q3: x[9],
-        }
-    }
-}
-
-impl RigidBodyDerivatives {
-    pub fn of(rates: &RigidBodyRates, quaternion: &Quaternion<f64>) -> Self {
-        let d = body_derivatives(rates, quaternion);
-        RigidBodyDerivatives {
-            der_pos_n: d[0],
-            der_pos_e: d[1],
-            der_h: d[2],
-            der_u_ground: d[3],
-            der_v_ground: d[4],
-            der_w_ground: d[5],
-            der_q0: d[6],
-            der_q1: d[7],
-            der_q2: d[8],
-            der_q3: d[9],
-            der_p: d[10],
-            der_q: d[11],
-            der_r: d[12],
-        }
-    }
+    Ok(())
 }
 
 /// The rigid body's part of a saved state ([`Integrated::save_body`]) with the attitude as the
@@ -204,6 +144,10 @@ pub fn load_body(n: &[f64; SAVED_BODY_LEN]) -> Result<(RigidBody, Quaternion<f64
 mod tests {
     use super::*;
     use crate::math::attitude::{quaternion_rate as unit_rate, Euler};
+    use crate::math::rigid_body::{
+        body_from_states, body_state_rates, body_states, RigidBodyRates, NORM_RESTORING_RATE,
+    };
+    use nalgebra::Vector3;
 
     fn body() -> RigidBody {
         RigidBody {
@@ -219,12 +163,13 @@ mod tests {
         let b = body();
         let x = body_states(&b, b.attitude.quaternion());
         assert_eq!(x[2], 100.0);
-        let (back, q) = body_from_states(&x).unwrap();
+        assert!(check_attitude(&x).is_ok());
+        let (back, q) = body_from_states(&x);
         assert_eq!(back, b);
         assert_eq!(q, *b.attitude.quaternion());
         let mut zero = x;
         zero[6..10].copy_from_slice(&[0.0, 1e-3, 0.0, 0.0]);
-        assert!(body_from_states(&zero).unwrap_err().contains("q0..q3"));
+        assert!(check_attitude(&zero).unwrap_err().contains("q0..q3"));
     }
 
     #[test]
@@ -236,11 +181,15 @@ mod tests {
             attitude: unit_rate(&b.attitude, &b.omega),
             omega: Vector3::zeros(),
         };
+        let quaternion_rate = |q: &Quaternion<f64>| {
+            let d = body_state_rates(&rates, q);
+            Quaternion::new(d[6], d[7], d[8], d[9])
+        };
         let q = *b.attitude.quaternion();
-        assert!((quaternion_rate(&rates, &q) - rates.attitude).norm() < 1e-16);
+        assert!((quaternion_rate(&q) - rates.attitude).norm() < 1e-16);
         // off the sphere: |q| scales the kinematics, and the norm error decays at 2k
         let big = q * 1.01;
-        let rate = quaternion_rate(&rates, &big);
+        let rate = quaternion_rate(&big);
         let norm2_rate = 2.0 * big.dot(&rate);
         let expected = 2.0 * NORM_RESTORING_RATE * (1.0 - big.norm_squared()) * big.norm_squared();
         assert!(

@@ -6,21 +6,23 @@
 //! base units take integer exponents only), which their descriptions state.
 
 use std::f64::consts::{FRAC_PI_2, PI};
+use std::sync::LazyLock;
 
 use nalgebra::{Quaternion, Vector3, Vector4};
 
 use super::dynamics::{self, Commands, Plant, State};
 use super::params::{DuctedFanParams, Ground};
-use super::state_space::{self, StateSpace};
+use super::state_space::{self, NU, NX, NY};
 use super::trim::{self, HoverRequest};
-use crate::fmi::directional::StateSpaceMap;
+use crate::fmi::directional::{PlantModel, StateSpaceMap};
 use crate::fmi::log::Severity;
 use crate::fmi::{Log, Model, ModelInfo, Values};
 use crate::math::attitude::Euler;
-use crate::math::rigid_body::{Integrated, RigidBody, RigidBodyOutputs, WindInput, SAVED_BODY_LEN};
-use crate::models::model_exchange::{
-    self as me, RigidBodyDerivatives, RigidBodyStates, BODY_STATES,
+use crate::math::rigid_body::{
+    body_from_states, Integrated, RigidBody, RigidBodyOutputs, WindInput, BODY_STATES,
+    SAVED_BODY_LEN,
 };
+use crate::models::model_exchange::{self as me, RigidBodyDerivatives, RigidBodyStates};
 use crate::{model_variables, variables};
 
 const INF: f64 = f64::INFINITY;
@@ -148,9 +150,6 @@ model_variables! {
     }
 }
 
-/// The continuous states (Model Exchange): the rigid body's 13, the rotor speed, the vanes.
-const STATES: usize = BODY_STATES + 5;
-
 pub static INFO: ModelInfo = ModelInfo::new(
     "DuctedFan",
     "Ducted-fan VTOL plant of Yoshitani et al. (propeller at the top, fixed anti-torque vanes, four control vanes): vane lift and drag, body drag ~ V^1.3, momentum drag, rotor gyroscopics, motor and servo dynamics, ground contact, hover trim at initialization",
@@ -159,25 +158,7 @@ pub static INFO: ModelInfo = ModelInfo::new(
 )
 .with_model_exchange()
 .with_directional_derivative()
-.with_dependencies(dependencies);
-
-/// Where DuctedFan's variables sit in the state-space function of [`StateSpace`].
-fn state_space_map() -> &'static StateSpaceMap {
-    static MAP: std::sync::OnceLock<StateSpaceMap> = std::sync::OnceLock::new();
-    MAP.get_or_init(|| {
-        StateSpaceMap::new(
-            &INFO,
-            &state_space::STATES,
-            &state_space::INPUTS,
-            &state_space::OUTPUTS,
-        )
-    })
-}
-
-/// ModelStructure's dependencies: the sparsity of the exact Jacobian.
-fn dependencies() -> Vec<(usize, Vec<usize>)> {
-    state_space_map().dependencies(&*state_space::structure())
-}
+.with_dependencies(|| STATE_SPACE.dependencies(&state_space::structure()));
 
 /// What stays fixed after initialization.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -241,41 +222,6 @@ impl DuctedFan {
             ));
         }
         Ok(())
-    }
-
-    /// Writes the outputs, and the states and their derivatives, of the current state.
-    fn write_outputs(&self, values: &mut Values, u: &Commands) {
-        let x = &self.state.state;
-        let e = dynamics::evaluate(x, u, &self.config.plant);
-        let body = RigidBodyOutputs::of(&x.body, &e.v_air, &e.specific_force);
-        VARIABLES.body.write(values, &body);
-        let q = &self.quaternion;
-        VARIABLES
-            .body_states
-            .write(values, &RigidBodyStates::of(&x.body, q));
-        let d = &e.derivative;
-        VARIABLES
-            .body_derivatives
-            .write(values, &RigidBodyDerivatives::of(&d.body, q));
-        let derivatives = DuctedFanDerivatives {
-            der_rotor_speed: d.rotor_speed,
-            der_vane1: d.vanes[0],
-            der_vane2: d.vanes[1],
-            der_vane3: d.vanes[2],
-            der_vane4: d.vanes[3],
-        };
-        VARIABLES.derivatives.write(values, &derivatives);
-        let outputs = Outputs {
-            vane1: x.vanes[0],
-            vane2: x.vanes[1],
-            vane3: x.vanes[2],
-            vane4: x.vanes[3],
-            rotor_speed: x.rotor_speed,
-            duct_velocity: e.duct_velocity,
-            thrust: e.thrust,
-            ground_force: e.ground_force,
-        };
-        VARIABLES.outputs.write(values, &outputs);
     }
 
     /// The initial state from the `_0` parameters (trim_mode 0).
@@ -356,6 +302,11 @@ impl DuctedFan {
     }
 }
 
+/// Where the variables sit in the state-space function of [`Plant`] (the states and
+/// their derivatives, the inputs, the outputs).
+static STATE_SPACE: LazyLock<StateSpaceMap> =
+    LazyLock::new(|| StateSpaceMap::of::<Plant, NX, NU, NY>(&INFO));
+
 impl Model for DuctedFan {
     /// The rigid body's numbers, then the vanes and the rotor speed.
     type Saved = Vec<f64>;
@@ -406,13 +357,13 @@ impl Model for DuctedFan {
         VARIABLES
             .trim
             .write(values, &TrimOutputs { trim_rotor_speed });
-        self.write_outputs(values, &u);
+        self.write_plant_outputs(values);
         Ok(())
     }
 
     fn do_step(&mut self, time: f64, step: f64, values: &mut Values) -> Result<(), String> {
         self.advance(time, step, values)?;
-        self.write_outputs(values, &Commands::read(values));
+        self.write_plant_outputs(values);
         Ok(())
     }
 
@@ -457,16 +408,30 @@ impl Model for DuctedFan {
     // Model Exchange: the state vector is the rigid body's 13 numbers, the rotor speed and the
     // vanes, the derivative function the one RK4 integrates in Co-Simulation.
 
-    fn continuous_states(&self, x: &mut [f64]) {
-        let s = &self.state.state;
-        x[..BODY_STATES].copy_from_slice(&me::body_states(&s.body, &self.quaternion));
-        x[BODY_STATES] = s.rotor_speed;
-        x[BODY_STATES + 1..STATES].copy_from_slice(s.vanes.as_slice());
+    crate::plant_model_exchange!();
+}
+
+/// Model Exchange: the state vector is the rigid body's 13 numbers and the plant's own states,
+/// the derivative function the one RK4 integrates in Co-Simulation.
+impl PlantModel<NX, NU, NY> for DuctedFan {
+    type Plant = Plant;
+
+    fn state_space() -> &'static StateSpaceMap {
+        &STATE_SPACE
     }
 
-    fn set_continuous_states(&mut self, x: &[f64], _values: &Values) -> Result<(), String> {
-        let (body, quaternion) = me::body_from_states(x)?;
-        let own = &x[BODY_STATES..STATES];
+    fn plant(&self) -> &Plant {
+        &self.config.plant
+    }
+
+    fn state_vector(&self) -> [f64; NX] {
+        state_space::state_vector(&self.state.state, &self.quaternion)
+    }
+
+    fn set_state_vector(&mut self, x: &[f64; NX]) -> Result<(), String> {
+        me::check_attitude(x)?;
+        let (body, quaternion) = body_from_states(x);
+        let own = &x[BODY_STATES..];
         self.state = Integrated::new(State {
             body,
             rotor_speed: own[0],
@@ -476,62 +441,8 @@ impl Model for DuctedFan {
         Ok(())
     }
 
-    fn derivatives(&self, _time: f64, values: &Values, dx: &mut [f64]) -> Result<(), String> {
-        self.check(&self.state)?;
-        let d = dynamics::evaluate(
-            &self.state.state,
-            &Commands::read(values),
-            &self.config.plant,
-        )
-        .derivative;
-        dx[..BODY_STATES].copy_from_slice(&me::body_derivatives(&d.body, &self.quaternion));
-        dx[BODY_STATES] = d.rotor_speed;
-        dx[BODY_STATES + 1..STATES].copy_from_slice(d.vanes.as_slice());
-        Ok(())
-    }
-
-    fn compute_outputs(&self, _time: f64, values: &mut Values) -> Result<(), String> {
-        self.check(&self.state)?;
-        self.write_outputs(values, &Commands::read(values));
-        Ok(())
-    }
-
-    /// Exact, by forward-mode automatic differentiation of the same physics
-    /// ([`StateSpace`]); in Co-Simulation the same partials of the same equations at the
-    /// current state.
-    fn directional_derivative(
-        &self,
-        _time: f64,
-        values: &Values,
-        unknowns: &[u32],
-        knowns: &[u32],
-        seed: &[f64],
-        out: &mut [f64],
-    ) -> Result<(), String> {
-        self.check(&self.state)?;
-        let map = state_space_map();
-        let dz = map.direction(knowns, seed)?;
-        let mut x = [0.0; state_space::NX];
-        self.continuous_states(&mut x);
-        let c = Commands::read(values);
-        let u = [
-            c.vanes[0],
-            c.vanes[1],
-            c.vanes[2],
-            c.vanes[3],
-            c.rotor_speed,
-            c.wind_ned.x,
-            c.wind_ned.y,
-            c.wind_ned.z,
-        ];
-        let (dx, du) = (
-            std::array::from_fn(|i| dz[i]),
-            std::array::from_fn(|i| dz[state_space::NX + i]),
-        );
-        let (dd, dy) = StateSpace(&self.config.plant).directional(&x, &u, &dx, &du);
-        let along: Vec<f64> = dd.iter().chain(&dy).copied().collect();
-        map.pick(unknowns, &along, out);
-        Ok(())
+    fn check_state(&self, _values: &Values) -> Result<(), String> {
+        self.check(&self.state)
     }
 }
 
@@ -541,15 +452,7 @@ mod tests {
 
     #[test]
     fn the_state_vector_is_the_declared_states_in_order() {
-        let states = INFO.continuous_states();
-        assert_eq!(states.len(), STATES);
-        let names: Vec<&str> = states
-            .iter()
-            .map(|&(s, _)| INFO.variables[s].name)
-            .collect();
-        assert_eq!(
-            names[BODY_STATES..],
-            ["rotor_speed", "vane1", "vane2", "vane3", "vane4"]
-        );
+        // the map checks the names of the declared continuous states against the plant's
+        LazyLock::force(&STATE_SPACE);
     }
 }

@@ -2,24 +2,23 @@
 //! the airframe, servos and engine integrated together with RK4 at `solver_step`.
 
 use std::f64::consts::{FRAC_PI_2, PI};
+use std::sync::LazyLock;
 
 use nalgebra::{Quaternion, Vector3};
 
 use super::dynamics::{self, Airframe, Controls, State, StateDerivative};
-use super::state_space::{self, Aircraft};
+use super::state_space::{self, Aircraft, NU, NX, NY};
 use super::trim::{self, TrimKind, TrimRequest};
-use crate::fmi::directional::StateSpaceMap;
+use crate::fmi::directional::{PlantModel, StateSpaceMap};
 use crate::fmi::log::Severity;
 use crate::fmi::{Log, Model, ModelInfo, Values};
 use crate::math::attitude::Euler;
 use crate::math::control::Servo;
 use crate::math::rigid_body::{
-    body_velocity, Integrated, PlantState, RigidBody, RigidBodyOutputs, RigidBodyRates, WindInput,
-    SAVED_BODY_LEN,
+    body_from_states, body_velocity, Integrated, PlantState, RigidBody, RigidBodyOutputs,
+    RigidBodyRates, WindInput, BODY_STATES, SAVED_BODY_LEN,
 };
-use crate::models::model_exchange::{
-    self as me, RigidBodyDerivatives, RigidBodyStates, BODY_STATES,
-};
+use crate::models::model_exchange::{self as me, RigidBodyDerivatives, RigidBodyStates};
 use crate::{model_variables, variables};
 
 const DEG: f64 = PI / 180.0;
@@ -195,9 +194,6 @@ model_variables! {
     }
 }
 
-/// The continuous states (Model Exchange): the rigid body's 13, power, the three servos.
-const STATES: usize = BODY_STATES + 4;
-
 pub static INFO: ModelInfo = ModelInfo::new(
     "F16",
     "Stevens & Lewis F-16 6-DOF nonlinear plant (NASA TP-1538 data) with servos, engine power lag, standard atmosphere, wind input and trim at initialization",
@@ -206,25 +202,7 @@ pub static INFO: ModelInfo = ModelInfo::new(
 )
 .with_model_exchange()
 .with_directional_derivative()
-.with_dependencies(dependencies);
-
-/// Where F16's variables sit in the state-space function of [`state_space::Aircraft`].
-fn state_space_map() -> &'static StateSpaceMap {
-    static MAP: std::sync::OnceLock<StateSpaceMap> = std::sync::OnceLock::new();
-    MAP.get_or_init(|| {
-        StateSpaceMap::new(
-            &INFO,
-            &state_space::STATES,
-            &state_space::INPUTS,
-            &state_space::OUTPUTS,
-        )
-    })
-}
-
-/// ModelStructure's dependencies: the sparsity of the exact Jacobian.
-fn dependencies() -> Vec<(usize, Vec<usize>)> {
-    state_space_map().dependencies(&*state_space::structure())
-}
+.with_dependencies(|| STATE_SPACE.dependencies(&state_space::structure()));
 
 /// The aircraft's state: the airframe (rigid body and engine) and the surface deflections.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -297,9 +275,8 @@ impl PlantState for AircraftState {
 /// What stays fixed after initialization.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Config {
-    airframe: Airframe,
-    actuators: bool,
-    servos: [Servo; 3],
+    /// The plant: airframe and servos.
+    aircraft: Aircraft,
     solver_step: f64,
 }
 
@@ -312,17 +289,8 @@ struct Commands {
 }
 
 impl Config {
-    /// The plant as one function of its continuous states and inputs.
-    fn aircraft(&self) -> Aircraft {
-        Aircraft {
-            airframe: self.airframe,
-            actuators: self.actuators,
-            servos: self.servos,
-        }
-    }
-
     fn from(p: &Parameters) -> Self {
-        Config {
+        let aircraft = Aircraft {
             airframe: Airframe::new(p.xcg),
             actuators: p.actuators,
             servos: [
@@ -342,16 +310,19 @@ impl Config {
                     rate_limit: p.rudder_rate_limit,
                 },
             ],
+        };
+        Config {
+            aircraft,
             solver_step: p.solver_step,
         }
     }
 
     /// The deflections the airframe sees: the servo states, or the saturated commands.
     fn deflections(&self, x: &AircraftState, u: &Commands) -> Vector3<f64> {
-        if self.actuators {
+        if self.aircraft.actuators {
             x.surfaces
         } else {
-            Vector3::from_fn(|i, _| self.servos[i].saturate(u.surfaces[i]))
+            Vector3::from_fn(|i, _| self.aircraft.servos[i].saturate(u.surfaces[i]))
         }
     }
 
@@ -369,7 +340,8 @@ impl Config {
     fn derivative(&self, x: &AircraftState, u: &Commands) -> AircraftRates {
         let controls = self.controls(x, u);
         let airframe =
-            dynamics::evaluate(&x.airframe, &controls, &u.wind_ned, &self.airframe).derivative;
+            dynamics::evaluate(&x.airframe, &controls, &u.wind_ned, &self.aircraft.airframe)
+                .derivative;
         AircraftRates {
             airframe,
             surfaces: self.surface_rates(x, u),
@@ -378,8 +350,8 @@ impl Config {
 
     /// The servos' rates (zero with the actuators off).
     fn surface_rates(&self, x: &AircraftState, u: &Commands) -> Vector3<f64> {
-        if self.actuators {
-            Vector3::from_fn(|i, _| self.servos[i].rate(x.surfaces[i], u.surfaces[i]))
+        if self.aircraft.actuators {
+            Vector3::from_fn(|i, _| self.aircraft.servos[i].rate(x.surfaces[i], u.surfaces[i]))
         } else {
             Vector3::zeros()
         }
@@ -438,48 +410,6 @@ impl F16 {
         Ok(())
     }
 
-    /// Writes the outputs, and the states and their derivatives, of the current state.
-    fn write_outputs(&self, values: &mut Values, u: &Commands) {
-        let x = &self.state.state;
-        let controls = self.config.controls(x, u);
-        let e = dynamics::evaluate(&x.airframe, &controls, &u.wind_ned, &self.config.airframe);
-        let body = RigidBodyOutputs::of(&x.airframe.body, &e.v_air, &e.specific_force);
-        VARIABLES.body.write(values, &body);
-        let (airframe, q) = (&x.airframe.body, &self.quaternion);
-        VARIABLES
-            .body_states
-            .write(values, &RigidBodyStates::of(airframe, q));
-        let servos = ServoStates {
-            elevator_servo: x.surfaces.x,
-            aileron_servo: x.surfaces.y,
-            rudder_servo: x.surfaces.z,
-        };
-        VARIABLES.servos.write(values, &servos);
-        let rates = &e.derivative.body;
-        VARIABLES
-            .body_derivatives
-            .write(values, &RigidBodyDerivatives::of(rates, q));
-        let surfaces = self.config.surface_rates(x, u);
-        let derivatives = F16Derivatives {
-            der_power: e.derivative.power,
-            der_elevator_servo: surfaces.x,
-            der_aileron_servo: surfaces.y,
-            der_rudder_servo: surfaces.z,
-        };
-        VARIABLES.derivatives.write(values, &derivatives);
-        let outputs = Outputs {
-            mach: e.air.mach,
-            qbar: e.air.qbar,
-            nz: -e.specific_force.z / self.config.airframe.g,
-            power: x.airframe.power,
-            thrust: e.thrust,
-            elevator: controls.elevator,
-            aileron: controls.aileron,
-            rudder: controls.rudder,
-        };
-        VARIABLES.outputs.write(values, &outputs);
-    }
-
     /// The initial state from the `_0` parameters (trim_mode 0).
     fn initial_state(p: &Parameters, wind_ned: &Vector3<f64>) -> State {
         let attitude = Euler::new(p.phi_0, p.theta_0, p.psi_0).to_quaternion();
@@ -523,7 +453,8 @@ impl F16 {
             psi: p.psi_0,
             kind,
         };
-        let t = trim::trim(&request, &config.airframe).map_err(|e| format!("{name} trim: {e}"))?;
+        let t = trim::trim(&request, &config.aircraft.airframe)
+            .map_err(|e| format!("{name} trim: {e}"))?;
         log.event(&format!(
             "{name} trim at {:.2} m/s, {:.0} m, gamma {:.3} deg: alpha {:.4} deg, beta {:.4} deg, throttle {:.5}, elevator {:.4} deg, aileron {:.4} deg, rudder {:.4} deg; residual {:.1e} after {} iterations",
             request.vt, request.altitude, request.gamma / DEG, t.alpha / DEG, t.beta / DEG, t.controls.throttle,
@@ -537,6 +468,7 @@ impl F16 {
         }
         let surfaces = [t.controls.elevator, t.controls.aileron, t.controls.rudder];
         for (servo, (deflection, surface)) in config
+            .aircraft
             .servos
             .iter()
             .zip(surfaces.iter().zip(["elevator", "aileron", "rudder"]))
@@ -576,6 +508,11 @@ impl F16 {
         Ok(())
     }
 }
+
+/// Where the variables sit in the state-space function of [`Aircraft`] (the states and
+/// their derivatives, the inputs, the outputs).
+static STATE_SPACE: LazyLock<StateSpaceMap> =
+    LazyLock::new(|| StateSpaceMap::of::<Aircraft, NX, NU, NY>(&INFO));
 
 impl Model for F16 {
     /// The rigid body's numbers, then the surfaces and the power.
@@ -617,7 +554,7 @@ impl Model for F16 {
             Self::trimmed_state(&p, &config, &inputs.wind_ned, log)?
         };
         let surfaces = Vector3::from_fn(|i, _| {
-            config.servos[i].saturate([trim.elevator, trim.aileron, trim.rudder][i])
+            config.aircraft.servos[i].saturate([trim.elevator, trim.aileron, trim.rudder][i])
         });
         let state = Integrated::new(AircraftState { airframe, surfaces });
         let quaternion = *airframe.body.attitude.quaternion();
@@ -635,13 +572,13 @@ impl Model for F16 {
             trim_rudder: trim.rudder,
         };
         VARIABLES.trim.write(values, &trim);
-        self.write_outputs(values, &inputs);
+        self.write_plant_outputs(values);
         Ok(())
     }
 
     fn do_step(&mut self, time: f64, step: f64, values: &mut Values) -> Result<(), String> {
         self.advance(time, step, values)?;
-        self.write_outputs(values, &Commands::read(values));
+        self.write_plant_outputs(values);
         Ok(())
     }
 
@@ -683,22 +620,37 @@ impl Model for F16 {
     // (see `ServoStates`), the derivative function the one RK4 integrates in Co-Simulation.
 
     fn check_model_exchange(&self, _values: &Values) -> Result<(), String> {
-        if self.config.actuators {
+        if self.config.aircraft.actuators {
             return Ok(());
         }
         Err("actuators = false is not available in Model Exchange: without servos the deflections, and with them ax, ay, az and nz, would follow the commands directly, a feedthrough this FMU's model structure (shared with Co-Simulation, where no output follows an input at the same communication point) does not declare; use actuators = true (a bare airframe's model: the servo states' columns of the Jacobian)".into())
     }
 
-    fn continuous_states(&self, x: &mut [f64]) {
-        let s = &self.state.state;
-        x[..BODY_STATES].copy_from_slice(&me::body_states(&s.airframe.body, &self.quaternion));
-        x[BODY_STATES] = s.airframe.power;
-        x[BODY_STATES + 1..STATES].copy_from_slice(s.surfaces.as_slice());
+    crate::plant_model_exchange!();
+}
+
+/// Model Exchange: the state vector is the rigid body's 13 numbers and the plant's own states,
+/// the derivative function the one RK4 integrates in Co-Simulation.
+impl PlantModel<NX, NU, NY> for F16 {
+    type Plant = Aircraft;
+
+    fn state_space() -> &'static StateSpaceMap {
+        &STATE_SPACE
     }
 
-    fn set_continuous_states(&mut self, x: &[f64], _values: &Values) -> Result<(), String> {
-        let (body, quaternion) = me::body_from_states(x)?;
-        let own = &x[BODY_STATES..STATES];
+    fn plant(&self) -> &Aircraft {
+        &self.config.aircraft
+    }
+
+    fn state_vector(&self) -> [f64; NX] {
+        let s = &self.state.state;
+        state_space::state_vector(&s.airframe, &s.surfaces, &self.quaternion)
+    }
+
+    fn set_state_vector(&mut self, x: &[f64; NX]) -> Result<(), String> {
+        me::check_attitude(x)?;
+        let (body, quaternion) = body_from_states(x);
+        let own = &x[BODY_STATES..];
         self.state = Integrated::new(AircraftState {
             airframe: State {
                 body,
@@ -710,59 +662,8 @@ impl Model for F16 {
         Ok(())
     }
 
-    fn derivatives(&self, _time: f64, values: &Values, dx: &mut [f64]) -> Result<(), String> {
-        let u = Commands::read(values);
-        self.check(&self.state, &u.wind_ned)?;
-        let d = self.config.derivative(&self.state.state, &u);
-        dx[..BODY_STATES]
-            .copy_from_slice(&me::body_derivatives(&d.airframe.body, &self.quaternion));
-        dx[BODY_STATES] = d.airframe.power;
-        dx[BODY_STATES + 1..STATES].copy_from_slice(d.surfaces.as_slice());
-        Ok(())
-    }
-
-    fn compute_outputs(&self, _time: f64, values: &mut Values) -> Result<(), String> {
-        let u = Commands::read(values);
-        self.check(&self.state, &u.wind_ned)?;
-        self.write_outputs(values, &u);
-        Ok(())
-    }
-
-    /// Exact, by forward-mode automatic differentiation of the same physics
-    /// ([`state_space::Aircraft`]); in Co-Simulation the same partials of the same equations
-    /// at the current state.
-    fn directional_derivative(
-        &self,
-        _time: f64,
-        values: &Values,
-        unknowns: &[u32],
-        knowns: &[u32],
-        seed: &[f64],
-        out: &mut [f64],
-    ) -> Result<(), String> {
-        let (commands, wind) = (VARIABLES.inputs.read(values), VARIABLES.wind.read(values));
-        self.check(&self.state, &wind.ned())?;
-        let map = state_space_map();
-        let dz = map.direction(knowns, seed)?;
-        let mut x = [0.0; state_space::NX];
-        self.continuous_states(&mut x);
-        let u = [
-            commands.throttle_cmd,
-            commands.elevator_cmd,
-            commands.aileron_cmd,
-            commands.rudder_cmd,
-            wind.wind_n,
-            wind.wind_e,
-            wind.wind_d,
-        ];
-        let (dx, du) = (
-            std::array::from_fn(|i| dz[i]),
-            std::array::from_fn(|i| dz[state_space::NX + i]),
-        );
-        let (dd, dy) = self.config.aircraft().directional(&x, &u, &dx, &du);
-        let along: Vec<f64> = dd.iter().chain(&dy).copied().collect();
-        map.pick(unknowns, &along, out);
-        Ok(())
+    fn check_state(&self, values: &Values) -> Result<(), String> {
+        self.check(&self.state, &VARIABLES.wind.read(values).ned())
     }
 }
 
@@ -772,37 +673,7 @@ mod tests {
 
     #[test]
     fn the_state_vector_is_the_declared_states_in_order() {
-        let states = INFO.continuous_states();
-        assert_eq!(states.len(), STATES);
-        let names: Vec<&str> = states
-            .iter()
-            .map(|&(s, _)| INFO.variables[s].name)
-            .collect();
-        assert_eq!(
-            names,
-            [
-                "pos_n",
-                "pos_e",
-                "h",
-                "u_ground",
-                "v_ground",
-                "w_ground",
-                "q0",
-                "q1",
-                "q2",
-                "q3",
-                "p",
-                "q",
-                "r",
-                "power",
-                "elevator_servo",
-                "aileron_servo",
-                "rudder_servo"
-            ]
-        );
-        for &(s, d) in states {
-            let der = format!("der({})", INFO.variables[s].name);
-            assert_eq!(INFO.variables[d].name, der);
-        }
+        // the map checks the names of the declared continuous states against the plant's
+        LazyLock::force(&STATE_SPACE);
     }
 }

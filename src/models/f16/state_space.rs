@@ -1,70 +1,32 @@
-//! The whole F-16 plant (airframe, engine, servos) as one function of its continuous states
-//! and inputs to its state derivatives and outputs, over any [`Real`]: what Model Exchange
-//! evaluates and what the linear model `A, B, C, D` differentiates, exactly (forward-mode
-//! automatic differentiation, [`crate::math::jacobian`]).
+//! The whole F-16 plant (airframe, engine, servos) as one state-space function of its
+//! continuous states and inputs to its state derivatives and outputs
+//! ([`crate::math::state_space::StateSpace`], over any [`Real`]): what Model Exchange
+//! evaluates and what the linear model `A, B, C, D` differentiates, exactly.
 //!
-//! The continuous states ([`STATES`]) are the rigid body's 13 of
+//! The continuous states (`STATES`) are the rigid body's 13 of
 //! [`crate::math::rigid_body::body_from_states`] (the quaternion of any norm, with its
 //! norm-restoring term), the engine power and the three servo positions; with the actuators
 //! off the servo positions are not states (their rates are 0 and nothing depends on them: the
-//! deflections are the saturated commands). The inputs ([`INPUTS`]) and the outputs
-//! ([`OUTPUTS`]) are F16.fmu's, in its order; the throttle is saturated to 0..1 as the FMU
+//! deflections are the saturated commands). The inputs (`INPUTS`) and the outputs
+//! (`OUTPUTS`) are F16.fmu's, in its order; the throttle is saturated to 0..1 as the FMU
 //! does.
 
-use nalgebra::Vector3;
+use nalgebra::{Quaternion, Vector3};
 
 use super::dynamics::{evaluate, Airframe, Controls, State};
+use crate::fmi::declare::Group;
 use crate::math::control::Servo;
-use crate::math::jacobian::{self, Differentiable, Linear};
 use crate::math::real::Real;
 use crate::math::rigid_body::{
-    body_from_states, body_output_values, body_state_rates, BODY_OUTPUTS, BODY_STATES,
+    body_from_states, body_output_values, body_state_rates, body_states, BODY_OUTPUTS, BODY_STATES,
+    BODY_STATE_NAMES,
 };
+use crate::math::state_space::{names, StateSpace};
+use crate::models::model_exchange::{plant_inputs, plant_outputs};
 
-/// The continuous states, in the order of the state vector.
-pub const STATES: [&str; 17] = [
-    "pos_n",
-    "pos_e",
-    "h",
-    "u_ground",
-    "v_ground",
-    "w_ground",
-    "q0",
-    "q1",
-    "q2",
-    "q3",
-    "p",
-    "q",
-    "r",
-    "power",
-    "elevator_servo",
-    "aileron_servo",
-    "rudder_servo",
-];
-/// The inputs, in the order of the input vector.
-pub const INPUTS: [&str; 7] = [
-    "throttle_cmd",
-    "elevator_cmd",
-    "aileron_cmd",
-    "rudder_cmd",
-    "wind_n",
-    "wind_e",
-    "wind_d",
-];
-/// The outputs, in the order of the output vector (F16.fmu's value-reference order).
-pub const OUTPUTS: [&str; 29] = [
-    "vt", "alpha", "beta", "phi", "theta", "psi", "p", "q", "r", "pos_n", "pos_e", "h", "vel_n",
-    "vel_e", "vel_d", "u", "v", "w", "ax", "ay", "az", "mach", "qbar", "nz", "power", "thrust",
-    "elevator", "aileron", "rudder",
-];
-
-pub const NX: usize = STATES.len();
-pub const NU: usize = INPUTS.len();
-pub const NY: usize = OUTPUTS.len();
-/// States then inputs: what the Jacobian differentiates by.
-pub const KNOWNS: usize = NX + NU;
-/// State derivatives then outputs: what the Jacobian differentiates.
-pub const UNKNOWNS: usize = NX + NY;
+pub const NX: usize = 17;
+pub const NU: usize = 7;
+pub const NY: usize = 29;
 
 /// The plant: the airframe and the servos, on or off.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -75,10 +37,18 @@ pub struct Aircraft {
     pub servos: [Servo; 3],
 }
 
-impl Aircraft {
-    /// The state derivatives and the outputs at states `x` and inputs `u`.
+impl StateSpace<NX, NU, NY> for Aircraft {
+    const STATES: [&'static str; NX] = names(
+        BODY_STATE_NAMES,
+        ["power", "elevator_servo", "aileron_servo", "rudder_servo"],
+    );
+    /// F16.fmu's inputs (its commands, then the wind) and outputs (the rigid body's,
+    /// then its own), in its value-reference order.
+    const INPUTS: [&'static str; NU] = plant_inputs::<4, NU>(super::fmu::Inputs::VARIABLES);
+    const OUTPUTS: [&'static str; NY] = plant_outputs::<8, NY>(super::fmu::Outputs::VARIABLES);
+
     #[inline]
-    pub fn evaluate<T: Real>(&self, x: &[T; NX], u: &[T; NU]) -> ([T; NX], [T; NY]) {
+    fn evaluate<T: Real>(&self, x: &[T; NX], u: &[T; NU], y: Option<&mut [T; NY]>) -> [T; NX] {
         let (body, quaternion) = body_from_states(x);
         let state = State {
             body,
@@ -93,15 +63,15 @@ impl Aircraft {
                 self.servos[i].saturate(commands[i])
             }
         });
-        let controls = Controls {
+        let controls = |[elevator, aileron, rudder]: [T; 3]| Controls {
             // Saturated as at the FMU's boundary: the book model itself does not clamp.
             throttle: u[0].clamp_re(0.0, 1.0),
-            elevator: deflection[0],
-            aileron: deflection[1],
-            rudder: deflection[2],
+            elevator,
+            aileron,
+            rudder,
         };
         let wind = Vector3::new(u[4], u[5], u[6]);
-        let e = evaluate(&state, &controls, &wind, &self.airframe);
+        let e = evaluate(&state, &controls(deflection), &wind, &self.airframe);
 
         let mut derivatives = [T::from(0.0); NX];
         derivatives[..BODY_STATES]
@@ -113,43 +83,35 @@ impl Aircraft {
             }
         }
 
-        let mut outputs = [T::from(0.0); NY];
-        outputs[..BODY_OUTPUTS].copy_from_slice(&body_output_values(
-            &state.body,
-            &e.v_air,
-            &e.specific_force,
-        ));
-        outputs[BODY_OUTPUTS..].copy_from_slice(&[
-            e.air.mach,
-            e.air.qbar,
-            -e.specific_force.z / self.airframe.g,
-            state.power,
-            e.thrust,
-            deflection[0],
-            deflection[1],
-            deflection[2],
-        ]);
-        (derivatives, outputs)
+        if let Some(outputs) = y {
+            outputs[..BODY_OUTPUTS].copy_from_slice(&body_output_values(
+                &state.body,
+                &e.v_air,
+                &e.specific_force,
+            ));
+            outputs[BODY_OUTPUTS..].copy_from_slice(&[
+                e.air.mach,
+                e.air.qbar,
+                -e.specific_force.z / self.airframe.g,
+                state.power,
+                e.thrust,
+                deflection[0],
+                deflection[1],
+                deflection[2],
+            ]);
+        }
+        derivatives
     }
+}
 
-    /// The exact Jacobian of (derivatives, outputs) by (states, inputs) at `x`, `u`, as the
-    /// linear model's four matrices.
-    pub fn linear(&self, x: &[f64; NX], u: &[f64; NU]) -> Linear<NX, NU, NY> {
-        Linear::from_jacobian(&jacobian::jacobian(self, &knowns(x, u)).1)
-    }
-
-    /// The exact derivatives of the state derivatives and outputs along the direction
-    /// (`dx`, `du`) of the states and inputs.
-    pub fn directional(
-        &self,
-        x: &[f64; NX],
-        u: &[f64; NU],
-        dx: &[f64; NX],
-        du: &[f64; NU],
-    ) -> ([f64; NX], [f64; NY]) {
-        let (_, d) = jacobian::directional(self, &knowns(x, u), &knowns(dx, du));
-        split(&d)
-    }
+/// The state vector of the airframe's state `s` with the servo positions `servos` and the
+/// attitude as the integrator carries it, `quaternion`.
+pub fn state_vector(s: &State, servos: &Vector3<f64>, quaternion: &Quaternion<f64>) -> [f64; NX] {
+    let mut x = [0.0; NX];
+    x[..BODY_STATES].copy_from_slice(&body_states(&s.body, quaternion));
+    x[BODY_STATES] = s.power;
+    x[BODY_STATES + 1..].copy_from_slice(servos.as_slice());
+    x
 }
 
 /// Which derivatives and outputs depend on which states and inputs (`[unknown][known]`), for
@@ -157,7 +119,7 @@ impl Aircraft {
 /// entries of the exact Jacobian at generic points, off trim, off every symmetry, with the
 /// quaternion off the unit sphere, in the engine's regimes below and in the afterburner,
 /// every servo inside its limits.
-pub fn structure() -> Box<[[bool; KNOWNS]; UNKNOWNS]> {
+pub fn structure() -> Vec<Vec<bool>> {
     let deg = std::f64::consts::PI / 180.0;
     let servo = |limit: f64, rate: f64| Servo {
         bandwidth: 20.2,
@@ -199,42 +161,22 @@ pub fn structure() -> Box<[[bool; KNOWNS]; UNKNOWNS]> {
             -2.0,
             1.0,
         ];
-        knowns(&x, &u)
+        (x, u)
     };
     let points = [
         point(2500.0, 40.0, 0.6, 1.0),
         point(6100.0, 75.0, 0.93, -1.0),
         point(400.0, 20.0, 0.2, 1.0),
     ];
-    jacobian::sparsity(&aircraft, &points)
-}
-
-/// States then inputs, as one vector.
-pub fn knowns(x: &[f64; NX], u: &[f64; NU]) -> [f64; KNOWNS] {
-    std::array::from_fn(|i| if i < NX { x[i] } else { u[i - NX] })
-}
-
-fn split<T: Copy>(f: &[T; UNKNOWNS]) -> ([T; NX], [T; NY]) {
-    (
-        std::array::from_fn(|i| f[i]),
-        std::array::from_fn(|i| f[NX + i]),
-    )
-}
-
-impl Differentiable<KNOWNS, UNKNOWNS> for Aircraft {
-    #[inline]
-    fn eval<T: Real>(&self, z: &[T; KNOWNS]) -> [T; UNKNOWNS] {
-        let x = std::array::from_fn(|i| z[i]);
-        let u = std::array::from_fn(|i| z[NX + i]);
-        let (d, y) = self.evaluate(&x, &u);
-        std::array::from_fn(|i| if i < NX { d[i] } else { y[i - NX] })
-    }
+    aircraft.sparsity(&points)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::math::jacobian::{central_differences, largest_relative_difference};
+    use crate::math::state_space::checks::{
+        assert_directional_is_the_jacobian_times_the_direction, largest_difference,
+    };
     use crate::models::f16::data::si::FT;
     use crate::models::f16::trim::{trim, TrimKind, TrimRequest};
     use std::f64::consts::PI;
@@ -262,28 +204,10 @@ mod tests {
             kind,
         };
         let t = trim(&request, &airframe).unwrap();
-        let b = &t.state.body;
-        let q = b.attitude.quaternion();
         let c = &t.controls;
-        let x = [
-            100.0,
-            -50.0,
-            -b.pos_ned.z,
-            b.vel_body.x,
-            b.vel_body.y,
-            b.vel_body.z,
-            q.w,
-            q.i,
-            q.j,
-            q.k,
-            b.omega.x,
-            b.omega.y,
-            b.omega.z,
-            t.state.power,
-            c.elevator,
-            c.aileron,
-            c.rudder,
-        ];
+        let surfaces = Vector3::new(c.elevator, c.aileron, c.rudder);
+        let mut x = state_vector(&t.state, &surfaces, t.state.body.attitude.quaternion());
+        x[..2].copy_from_slice(&[100.0, -50.0]);
         let u = [c.throttle, c.elevator, c.aileron, c.rudder, 0.0, 0.0, 0.0];
         let aircraft = Aircraft {
             airframe,
@@ -293,45 +217,19 @@ mod tests {
         (aircraft, x, u)
     }
 
-    /// Central differences: each known stepped by 1e-4 of its scale (positions and velocities
-    /// 100 m and m/s, power 100 %, commands 1, the quaternion and the rates 0.1), small enough
-    /// for the truncation and large enough for the rounding of the differences.
-    fn differences(a: &Aircraft, z: &[f64; KNOWNS]) -> Box<[[f64; KNOWNS]; UNKNOWNS]> {
-        let scale = |j: usize| match j {
-            0..=5 | 13 => 100.0,
-            6..=12 => 0.1,
-            _ if j >= NX + 4 => 100.0, // wind
-            _ => 1.0,
-        };
-        let step: [f64; KNOWNS] = std::array::from_fn(|j| 1e-4 * scale(j));
-        central_differences(a, z, &step)
-    }
-
-    fn name(i: usize, j: usize) -> String {
-        let unknown = if i < NX {
-            format!("der({})", STATES[i])
-        } else {
-            OUTPUTS[i - NX].to_string()
-        };
-        let known = if j < NX { STATES[j] } else { INPUTS[j - NX] };
-        format!("d {unknown} / d {known}")
-    }
-
-    /// The exact Jacobian against central differences, to 1e-6 relative (an entry far below
-    /// its row's scale: to 1e-6 of 1e-3 of the row's largest).
+    /// The exact Jacobian against central differences, to 1e-6 relative, each known stepped
+    /// by 1e-4 of its scale (positions and velocities 100 m and m/s, power 100 %, commands 1,
+    /// the quaternion and the rates 0.1), small enough for the truncation and large enough for
+    /// the rounding of the differences.
     fn assert_exact(a: &Aircraft, x: &[f64; NX], u: &[f64; NU]) {
-        let z = knowns(x, u);
-        let (value, exact) = jacobian::jacobian(a, &z);
-        for (dual, real) in value.iter().zip(a.eval(&z)) {
-            // the same arithmetic but for the last digit of a library function
-            assert!(
-                (dual - real).abs() <= 1e-13 * (1.0 + real.abs()),
-                "{dual} vs {real}"
-            );
-        }
-        let (worst, i, j) = largest_relative_difference(&exact, &differences(a, &z), 1e-3);
-        println!("largest relative difference {worst:.2e} at {}", name(i, j));
-        assert!(worst < 1e-6, "{worst:.2e} at {}", name(i, j));
+        let step_x = std::array::from_fn(|j| match j {
+            0..=5 | 13 => 1e-2,
+            6..=12 => 1e-5,
+            _ => 1e-4,
+        });
+        let step_u = std::array::from_fn(|j| if j >= 4 { 1e-2 } else { 1e-4 });
+        let worst = largest_difference(a, (x, u), (&step_x, &step_u), |_, _| true);
+        assert!(worst < 1e-6, "{worst:.2e}");
     }
 
     #[test]
@@ -375,30 +273,18 @@ mod tests {
     #[test]
     fn directional_derivatives_are_the_jacobian_times_the_direction() {
         let (a, x, u) = trimmed(TrimKind::Turn { turn_rate: 0.05 }, 0.35, true);
-        let dx: [f64; NX] = std::array::from_fn(|i| (i as f64 * 0.37).sin());
-        let du: [f64; NU] = std::array::from_fn(|i| (i as f64 * 0.71).cos());
-        let (dd, dy) = a.directional(&x, &u, &dx, &du);
-        let along: Vec<f64> = dd.iter().chain(&dy).copied().collect();
-        let dz = knowns(&dx, &du);
-        let (_, j) = jacobian::jacobian(&a, &knowns(&x, &u));
-        for (i, (d, row)) in along.iter().zip(j.iter()).enumerate() {
-            let expected: f64 = row.iter().zip(&dz).map(|(r, v)| r * v).sum();
-            assert!(
-                (d - expected).abs() <= 1e-12 * (1.0 + expected.abs()),
-                "{i}"
-            );
-        }
+        assert_directional_is_the_jacobian_times_the_direction(&a, &x, &u);
     }
 
     #[test]
     fn at_the_trim_only_the_position_moves_and_the_outputs_are_the_fmus() {
         let (a, x, u) = trimmed(TrimKind::WingsLevel, 0.35, true);
-        let (d, y) = a.evaluate(&x, &u);
+        let (d, y) = a.derivatives_and_outputs(&x, &u);
         for (i, v) in d.iter().enumerate().skip(2) {
-            assert!(v.abs() < 1e-7, "der({}) = {v}", STATES[i]);
+            assert!(v.abs() < 1e-7, "der({}) = {v}", Aircraft::STATES[i]);
         }
         assert!((d[0] - 502.0 * FT * 0.3f64.cos()).abs() < 1e-9);
-        let at = |n: &str| y[OUTPUTS.iter().position(|o| *o == n).unwrap()];
+        let at = |n: &str| y[Aircraft::OUTPUTS.iter().position(|o| *o == n).unwrap()];
         assert!((at("vt") - 502.0 * FT).abs() < 1e-9);
         // level: the accelerometer reads g along the vertical, cos(theta) of it along z
         assert!((at("nz") - at("theta").cos()).abs() < 1e-9);
