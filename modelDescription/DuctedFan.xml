@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DuctedFan" guid="{3a7df69f-3a16-93a8-7f9b-8d86f64f4eab}" description="Ducted-fan VTOL plant of Yoshitani et al. (propeller at the top, fixed anti-torque vanes, four control vanes): vane lift and drag, body drag ~ V^1.3, momentum drag, rotor gyroscopics, motor and servo dynamics, ground contact, hover trim at initialization" version="0.1.0" generationTool="flightfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DuctedFan" guid="{177953aa-1aa5-b5d0-f6db-edac2767c843}" description="Ducted-fan VTOL plant of Yoshitani et al. (propeller at the top, fixed anti-torque vanes, four control vanes): vane lift and drag, body drag ~ V^1.3, momentum drag, rotor gyroscopics, motor and servo dynamics, ground contact, hover trim at initialization" version="0.1.0" generationTool="flightfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="DuctedFan" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="DuctedFan" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -182,350 +182,359 @@
     <ScalarVariable name="leg_depth" valueReference="36" description="Distance of the leg tips below the c.g." causality="parameter" variability="fixed">
       <Real unit="m" min="0" start="0.25"/>
     </ScalarVariable>
-    <ScalarVariable name="trim_mode" valueReference="37" description="Initialization: 0 start from the _0 state; 1 hover (level, at rest over the ground, rotor at the hover speed) at pos_n_0, pos_e_0, h_0, psi_0, or at rest on the legs if they reach the ground there" causality="parameter" variability="fixed">
+    <ScalarVariable name="duct_radius" valueReference="37" description="Outer radius of the duct, where a vehicle that tips over touches the ground: 12 contact points on each of the duct's two edges, with the legs' stiffness, damping and friction" causality="parameter" variability="fixed">
+      <Real unit="m" min="0" start="0.145"/>
+    </ScalarVariable>
+    <ScalarVariable name="duct_top" valueReference="38" description="Height of the duct's lip (its top edge) above the c.g." causality="parameter" variability="fixed">
+      <Real unit="m" start="0.106"/>
+    </ScalarVariable>
+    <ScalarVariable name="duct_bottom" valueReference="39" description="Depth of the duct's bottom edge (its exit) below the c.g." causality="parameter" variability="fixed">
+      <Real unit="m" start="0.114"/>
+    </ScalarVariable>
+    <ScalarVariable name="trim_mode" valueReference="40" description="Initialization: 0 start from the _0 state; 1 hover (level, at rest over the ground, rotor at the hover speed) at pos_n_0, pos_e_0, h_0, psi_0, or at rest on the legs if they reach the ground there" causality="parameter" variability="fixed">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pos_n_0" valueReference="38" description="Initial position north" causality="parameter" variability="fixed">
+    <ScalarVariable name="pos_n_0" valueReference="41" description="Initial position north" causality="parameter" variability="fixed">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pos_e_0" valueReference="39" description="Initial position east" causality="parameter" variability="fixed">
+    <ScalarVariable name="pos_e_0" valueReference="42" description="Initial position east" causality="parameter" variability="fixed">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="h_0" valueReference="40" description="Initial altitude of the c.g. (positive up); with trim_mode 1 and the legs at or below the ground, the rest height on the legs is used instead" causality="parameter" variability="fixed">
+    <ScalarVariable name="h_0" valueReference="43" description="Initial altitude of the c.g. (positive up); with trim_mode 1 and the legs at or below the ground, the rest height on the legs is used instead" causality="parameter" variability="fixed">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="phi_0" valueReference="41" description="Initial roll angle (trim_mode 0)" causality="parameter" variability="fixed">
+    <ScalarVariable name="phi_0" valueReference="44" description="Initial roll angle (trim_mode 0)" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_0" valueReference="42" description="Initial pitch angle (trim_mode 0)" causality="parameter" variability="fixed">
+    <ScalarVariable name="theta_0" valueReference="45" description="Initial pitch angle (trim_mode 0)" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="psi_0" valueReference="43" description="Initial heading (kept by trim_mode 1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="psi_0" valueReference="46" description="Initial heading (kept by trim_mode 1)" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="u_0" valueReference="44" description="Initial body-x velocity relative to the air (trim_mode 0)" causality="parameter" variability="fixed">
+    <ScalarVariable name="u_0" valueReference="47" description="Initial body-x velocity relative to the air (trim_mode 0)" causality="parameter" variability="fixed">
       <Real unit="m/s" displayUnit="km/h" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="v_0" valueReference="45" description="Initial body-y velocity relative to the air (trim_mode 0)" causality="parameter" variability="fixed">
+    <ScalarVariable name="v_0" valueReference="48" description="Initial body-y velocity relative to the air (trim_mode 0)" causality="parameter" variability="fixed">
       <Real unit="m/s" displayUnit="km/h" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="w_0" valueReference="46" description="Initial body-z velocity relative to the air (trim_mode 0)" causality="parameter" variability="fixed">
+    <ScalarVariable name="w_0" valueReference="49" description="Initial body-z velocity relative to the air (trim_mode 0)" causality="parameter" variability="fixed">
       <Real unit="m/s" displayUnit="km/h" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="p_0" valueReference="47" description="Initial roll rate (trim_mode 0)" causality="parameter" variability="fixed">
+    <ScalarVariable name="p_0" valueReference="50" description="Initial roll rate (trim_mode 0)" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="q_0" valueReference="48" description="Initial pitch rate (trim_mode 0)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_0" valueReference="51" description="Initial pitch rate (trim_mode 0)" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="r_0" valueReference="49" description="Initial yaw rate (trim_mode 0)" causality="parameter" variability="fixed">
+    <ScalarVariable name="r_0" valueReference="52" description="Initial yaw rate (trim_mode 0)" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_speed_0" valueReference="50" description="Initial rotor speed (trim_mode 0, and trim_mode 1 on the ground); at most rotor_speed_max" causality="parameter" variability="fixed">
+    <ScalarVariable name="rotor_speed_0" valueReference="53" description="Initial rotor speed (trim_mode 0, and trim_mode 1 on the ground); at most rotor_speed_max" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="deg/s" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="solver_step" valueReference="51" description="Largest internal RK4 step; each communication step is split into equal steps no longer than this (the ground contact needs about 1 ms)" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver_step" valueReference="54" description="Largest internal RK4 step; each communication step is split into equal steps no longer than this (the ground contact needs about 1 ms)" causality="parameter" variability="fixed">
       <Real unit="s" min="0.00001" max="0.01" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="vane1_cmd" valueReference="52" description="Command of control vane 1 (at +y, lift +x), saturated by its servo" causality="input" variability="continuous">
+    <ScalarVariable name="vane1_cmd" valueReference="55" description="Command of control vane 1 (at +y, lift +x), saturated by its servo" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="vane2_cmd" valueReference="53" description="Command of control vane 2 (at +x, lift -y), saturated by its servo" causality="input" variability="continuous">
+    <ScalarVariable name="vane2_cmd" valueReference="56" description="Command of control vane 2 (at +x, lift -y), saturated by its servo" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="vane3_cmd" valueReference="54" description="Command of control vane 3 (at -y, lift -x), saturated by its servo" causality="input" variability="continuous">
+    <ScalarVariable name="vane3_cmd" valueReference="57" description="Command of control vane 3 (at -y, lift -x), saturated by its servo" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="vane4_cmd" valueReference="55" description="Command of control vane 4 (at -x, lift +y), saturated by its servo" causality="input" variability="continuous">
+    <ScalarVariable name="vane4_cmd" valueReference="58" description="Command of control vane 4 (at -x, lift +y), saturated by its servo" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_speed_cmd" valueReference="56" description="Rotor speed command, saturated to 0..rotor_speed_max" causality="input" variability="continuous">
+    <ScalarVariable name="rotor_speed_cmd" valueReference="59" description="Rotor speed command, saturated to 0..rotor_speed_max" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_n" valueReference="57" description="Velocity of the air mass over the ground, north (a wind from the north is negative)" causality="input" variability="continuous">
+    <ScalarVariable name="wind_n" valueReference="60" description="Velocity of the air mass over the ground, north (a wind from the north is negative)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_e" valueReference="58" description="Velocity of the air mass over the ground, east" causality="input" variability="continuous">
+    <ScalarVariable name="wind_e" valueReference="61" description="Velocity of the air mass over the ground, east" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_d" valueReference="59" description="Velocity of the air mass over the ground, down" causality="input" variability="continuous">
+    <ScalarVariable name="wind_d" valueReference="62" description="Velocity of the air mass over the ground, down" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="vt" valueReference="60" description="True airspeed (magnitude of the velocity relative to the air)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vt" valueReference="63" description="True airspeed (magnitude of the velocity relative to the air)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha" valueReference="61" description="Angle of attack atan2(w, u) (-90 deg climbing vertically; 0 at zero airspeed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha" valueReference="64" description="Angle of attack atan2(w, u) (-90 deg climbing vertically; 0 at zero airspeed)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="beta" valueReference="62" description="Sideslip angle atan2(v, sqrt(u^2 + w^2)) (0 at zero airspeed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="beta" valueReference="65" description="Sideslip angle atan2(v, sqrt(u^2 + w^2)) (0 at zero airspeed)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="phi" valueReference="63" description="Roll angle (3-2-1 Euler)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi" valueReference="66" description="Roll angle (3-2-1 Euler)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="theta" valueReference="64" description="Pitch angle (3-2-1 Euler)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta" valueReference="67" description="Pitch angle (3-2-1 Euler)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="psi" valueReference="65" description="Heading (3-2-1 Euler), in (-pi, pi]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="psi" valueReference="68" description="Heading (3-2-1 Euler), in (-pi, pi]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="p" valueReference="66" description="Roll rate, body x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="p" valueReference="69" description="Roll rate, body x" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="q" valueReference="67" description="Pitch rate, body y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q" valueReference="70" description="Pitch rate, body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="r" valueReference="68" description="Yaw rate, body z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r" valueReference="71" description="Yaw rate, body z" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pos_n" valueReference="69" description="Position north" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pos_n" valueReference="72" description="Position north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="pos_e" valueReference="70" description="Position east" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pos_e" valueReference="73" description="Position east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="h" valueReference="71" description="Altitude of the c.g. (positive up)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="h" valueReference="74" description="Altitude of the c.g. (positive up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="vel_n" valueReference="72" description="Ground velocity north" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vel_n" valueReference="75" description="Ground velocity north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="vel_e" valueReference="73" description="Ground velocity east" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vel_e" valueReference="76" description="Ground velocity east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="vel_d" valueReference="74" description="Ground velocity down" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vel_d" valueReference="77" description="Ground velocity down" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="u" valueReference="75" description="Body-x velocity relative to the air" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="u" valueReference="78" description="Body-x velocity relative to the air" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="v" valueReference="76" description="Body-y velocity relative to the air" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v" valueReference="79" description="Body-y velocity relative to the air" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="w" valueReference="77" description="Body-z velocity relative to the air" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w" valueReference="80" description="Body-z velocity relative to the air" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="ax" valueReference="78" description="Specific force at the c.g., body x (accelerometer)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ax" valueReference="81" description="Specific force at the c.g., body x (accelerometer)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="ay" valueReference="79" description="Specific force at the c.g., body y (accelerometer)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ay" valueReference="82" description="Specific force at the c.g., body y (accelerometer)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="az" valueReference="80" description="Specific force at the c.g., body z (accelerometer; -g in steady level flight, in hover and at rest on the ground)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="az" valueReference="83" description="Specific force at the c.g., body z (accelerometer; -g in steady level flight, in hover and at rest on the ground)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="vane1" valueReference="81" description="Deflection of control vane 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vane1" valueReference="84" description="Deflection of control vane 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="vane2" valueReference="82" description="Deflection of control vane 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vane2" valueReference="85" description="Deflection of control vane 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="vane3" valueReference="83" description="Deflection of control vane 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vane3" valueReference="86" description="Deflection of control vane 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="vane4" valueReference="84" description="Deflection of control vane 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vane4" valueReference="87" description="Deflection of control vane 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_speed" valueReference="85" description="Rotor speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor_speed" valueReference="88" description="Rotor speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="duct_velocity" valueReference="86" description="Air velocity in the duct, v_ad = k_v rotor_speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="duct_velocity" valueReference="89" description="Air velocity in the duct, v_ad = k_v rotor_speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="thrust" valueReference="87" description="Rotor thrust k_T rotor_speed^2, along body -z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="thrust" valueReference="90" description="Rotor thrust k_T rotor_speed^2, along body -z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="ground_force" valueReference="88" description="Total normal force of the ground on the legs (0 in the air)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ground_force" valueReference="91" description="Total normal force of the ground on the legs and the duct (0 in the air)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="trim_rotor_speed" valueReference="89" description="Hover rotor speed at the initial point (trim_mode 1, also when starting on the ground); with trim_mode 0 the rotor_speed_cmd start value" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="trim_rotor_speed" valueReference="92" description="Hover rotor speed at the initial point (trim_mode 1, also when starting on the ground); with trim_mode 0 the rotor_speed_cmd start value" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="u_ground" valueReference="90" description="Velocity over the ground, body x (continuous state; u is relative to the air)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="u_ground" valueReference="93" description="Velocity over the ground, body x (continuous state; u is relative to the air)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="v_ground" valueReference="91" description="Velocity over the ground, body y (continuous state)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_ground" valueReference="94" description="Velocity over the ground, body y (continuous state)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="w_ground" valueReference="92" description="Velocity over the ground, body z (continuous state)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="w_ground" valueReference="95" description="Velocity over the ground, body z (continuous state)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="q0" valueReference="93" description="Attitude quaternion body to NED, scalar part (continuous state; unit norm up to the integrator's error, restored by the model)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="q0" valueReference="96" description="Attitude quaternion body to NED, scalar part (continuous state; unit norm up to the integrator's error, restored by the model)" causality="local" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="q1" valueReference="94" description="Attitude quaternion body to NED, x part (continuous state)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="q1" valueReference="97" description="Attitude quaternion body to NED, x part (continuous state)" causality="local" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="q2" valueReference="95" description="Attitude quaternion body to NED, y part (continuous state)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="q2" valueReference="98" description="Attitude quaternion body to NED, y part (continuous state)" causality="local" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="q3" valueReference="96" description="Attitude quaternion body to NED, z part (continuous state)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="q3" valueReference="99" description="Attitude quaternion body to NED, z part (continuous state)" causality="local" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="der(pos_n)" valueReference="97" description="Rate of pos_n (ground velocity north)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="km/h" derivative="70"/>
+    <ScalarVariable name="der(pos_n)" valueReference="100" description="Rate of pos_n (ground velocity north)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h" derivative="73"/>
     </ScalarVariable>
-    <ScalarVariable name="der(pos_e)" valueReference="98" description="Rate of pos_e (ground velocity east)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="km/h" derivative="71"/>
+    <ScalarVariable name="der(pos_e)" valueReference="101" description="Rate of pos_e (ground velocity east)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h" derivative="74"/>
     </ScalarVariable>
-    <ScalarVariable name="der(h)" valueReference="99" description="Rate of h (climb rate)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="km/h" derivative="72"/>
+    <ScalarVariable name="der(h)" valueReference="102" description="Rate of h (climb rate)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h" derivative="75"/>
     </ScalarVariable>
-    <ScalarVariable name="der(u_ground)" valueReference="100" description="Rate of u_ground" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="91"/>
+    <ScalarVariable name="der(u_ground)" valueReference="103" description="Rate of u_ground" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="94"/>
     </ScalarVariable>
-    <ScalarVariable name="der(v_ground)" valueReference="101" description="Rate of v_ground" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="92"/>
+    <ScalarVariable name="der(v_ground)" valueReference="104" description="Rate of v_ground" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="95"/>
     </ScalarVariable>
-    <ScalarVariable name="der(w_ground)" valueReference="102" description="Rate of w_ground" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="93"/>
+    <ScalarVariable name="der(w_ground)" valueReference="105" description="Rate of w_ground" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="96"/>
     </ScalarVariable>
-    <ScalarVariable name="der(q0)" valueReference="103" description="Rate of q0" causality="local" variability="continuous" initial="calculated">
-      <Real unit="1/s" derivative="94"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(q1)" valueReference="104" description="Rate of q1" causality="local" variability="continuous" initial="calculated">
-      <Real unit="1/s" derivative="95"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(q2)" valueReference="105" description="Rate of q2" causality="local" variability="continuous" initial="calculated">
-      <Real unit="1/s" derivative="96"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(q3)" valueReference="106" description="Rate of q3" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(q0)" valueReference="106" description="Rate of q0" causality="local" variability="continuous" initial="calculated">
       <Real unit="1/s" derivative="97"/>
     </ScalarVariable>
-    <ScalarVariable name="der(p)" valueReference="107" description="Rate of p (roll acceleration)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" displayUnit="deg/s2" derivative="67"/>
+    <ScalarVariable name="der(q1)" valueReference="107" description="Rate of q1" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="98"/>
     </ScalarVariable>
-    <ScalarVariable name="der(q)" valueReference="108" description="Rate of q (pitch acceleration)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" displayUnit="deg/s2" derivative="68"/>
+    <ScalarVariable name="der(q2)" valueReference="108" description="Rate of q2" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="99"/>
     </ScalarVariable>
-    <ScalarVariable name="der(r)" valueReference="109" description="Rate of r (yaw acceleration)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" displayUnit="deg/s2" derivative="69"/>
+    <ScalarVariable name="der(q3)" valueReference="109" description="Rate of q3" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="100"/>
     </ScalarVariable>
-    <ScalarVariable name="der(rotor_speed)" valueReference="110" description="Rate of the rotor speed" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" displayUnit="deg/s2" derivative="86"/>
+    <ScalarVariable name="der(p)" valueReference="110" description="Rate of p (roll acceleration)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2" derivative="70"/>
     </ScalarVariable>
-    <ScalarVariable name="der(vane1)" valueReference="111" description="Rate of vane 1" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s" derivative="82"/>
+    <ScalarVariable name="der(q)" valueReference="111" description="Rate of q (pitch acceleration)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2" derivative="71"/>
     </ScalarVariable>
-    <ScalarVariable name="der(vane2)" valueReference="112" description="Rate of vane 2" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s" derivative="83"/>
+    <ScalarVariable name="der(r)" valueReference="112" description="Rate of r (yaw acceleration)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2" derivative="72"/>
     </ScalarVariable>
-    <ScalarVariable name="der(vane3)" valueReference="113" description="Rate of vane 3" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s" derivative="84"/>
+    <ScalarVariable name="der(rotor_speed)" valueReference="113" description="Rate of the rotor speed" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2" derivative="89"/>
     </ScalarVariable>
-    <ScalarVariable name="der(vane4)" valueReference="114" description="Rate of vane 4" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(vane1)" valueReference="114" description="Rate of vane 1" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s" derivative="85"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(vane2)" valueReference="115" description="Rate of vane 2" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s" derivative="86"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(vane3)" valueReference="116" description="Rate of vane 3" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s" derivative="87"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(vane4)" valueReference="117" description="Rate of vane 4" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s" derivative="88"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="61" dependencies="58 59 60 91 92 93 94 95 96 97"/>
-      <Unknown index="62" dependencies="58 59 60 91 93 94 95 96 97"/>
-      <Unknown index="63" dependencies="58 59 60 91 92 93 94 95 96 97"/>
-      <Unknown index="64" dependencies="94 95 96 97"/>
-      <Unknown index="65" dependencies="94 95 96 97"/>
-      <Unknown index="66" dependencies="94 95 96 97"/>
-      <Unknown index="67" dependencies="67"/>
-      <Unknown index="68" dependencies="68"/>
-      <Unknown index="69" dependencies="69"/>
+      <Unknown index="64" dependencies="61 62 63 94 95 96 97 98 99 100"/>
+      <Unknown index="65" dependencies="61 62 63 94 96 97 98 99 100"/>
+      <Unknown index="66" dependencies="61 62 63 94 95 96 97 98 99 100"/>
+      <Unknown index="67" dependencies="97 98 99 100"/>
+      <Unknown index="68" dependencies="97 98 99 100"/>
+      <Unknown index="69" dependencies="97 98 99 100"/>
       <Unknown index="70" dependencies="70"/>
       <Unknown index="71" dependencies="71"/>
       <Unknown index="72" dependencies="72"/>
-      <Unknown index="73" dependencies="91 92 93 94 95 96 97"/>
-      <Unknown index="74" dependencies="91 92 93 94 95 96 97"/>
-      <Unknown index="75" dependencies="91 92 93 94 95 96 97"/>
-      <Unknown index="76" dependencies="58 59 60 91 94 95 96 97"/>
-      <Unknown index="77" dependencies="58 59 60 92 94 95 96 97"/>
-      <Unknown index="78" dependencies="58 59 60 93 94 95 96 97"/>
-      <Unknown index="79" dependencies="58 59 60 67 68 69 72 82 84 86 91 92 93 94 95 96 97"/>
-      <Unknown index="80" dependencies="58 59 60 67 68 69 72 83 85 86 91 92 93 94 95 96 97"/>
-      <Unknown index="81" dependencies="58 59 60 67 68 69 72 82 83 84 85 86 91 92 93 94 95 96 97"/>
-      <Unknown index="82" dependencies="82"/>
-      <Unknown index="83" dependencies="83"/>
-      <Unknown index="84" dependencies="84"/>
+      <Unknown index="73" dependencies="73"/>
+      <Unknown index="74" dependencies="74"/>
+      <Unknown index="75" dependencies="75"/>
+      <Unknown index="76" dependencies="94 95 96 97 98 99 100"/>
+      <Unknown index="77" dependencies="94 95 96 97 98 99 100"/>
+      <Unknown index="78" dependencies="94 95 96 97 98 99 100"/>
+      <Unknown index="79" dependencies="61 62 63 94 97 98 99 100"/>
+      <Unknown index="80" dependencies="61 62 63 95 97 98 99 100"/>
+      <Unknown index="81" dependencies="61 62 63 96 97 98 99 100"/>
+      <Unknown index="82" dependencies="61 62 63 70 71 72 75 85 87 89 94 95 96 97 98 99 100"/>
+      <Unknown index="83" dependencies="61 62 63 70 71 72 75 86 88 89 94 95 96 97 98 99 100"/>
+      <Unknown index="84" dependencies="61 62 63 70 71 72 75 85 86 87 88 89 94 95 96 97 98 99 100"/>
       <Unknown index="85" dependencies="85"/>
       <Unknown index="86" dependencies="86"/>
-      <Unknown index="87" dependencies="86"/>
-      <Unknown index="88" dependencies="86"/>
-      <Unknown index="89" dependencies="67 68 69 72 91 92 93 94 95 96 97"/>
-      <Unknown index="90" dependencies=""/>
+      <Unknown index="87" dependencies="87"/>
+      <Unknown index="88" dependencies="88"/>
+      <Unknown index="89" dependencies="89"/>
+      <Unknown index="90" dependencies="89"/>
+      <Unknown index="91" dependencies="89"/>
+      <Unknown index="92" dependencies="70 71 72 75 94 95 96 97 98 99 100"/>
+      <Unknown index="93" dependencies=""/>
     </Outputs>
     <Derivatives>
-      <Unknown index="98" dependencies="91 92 93 94 95 96 97"/>
-      <Unknown index="99" dependencies="91 92 93 94 95 96 97"/>
-      <Unknown index="100" dependencies="91 92 93 94 95 96 97"/>
-      <Unknown index="101" dependencies="58 59 60 67 68 69 72 82 84 86 91 92 93 94 95 96 97"/>
-      <Unknown index="102" dependencies="58 59 60 67 68 69 72 83 85 86 91 92 93 94 95 96 97"/>
-      <Unknown index="103" dependencies="58 59 60 67 68 69 72 82 83 84 85 86 91 92 93 94 95 96 97"/>
-      <Unknown index="104" dependencies="67 68 69 94 95 96 97"/>
-      <Unknown index="105" dependencies="67 68 69 94 95 96 97"/>
-      <Unknown index="106" dependencies="67 68 69 94 95 96 97"/>
-      <Unknown index="107" dependencies="67 68 69 94 95 96 97"/>
-      <Unknown index="108" dependencies="58 59 60 67 68 69 72 82 83 84 85 86 91 92 93 94 95 96 97"/>
-      <Unknown index="109" dependencies="58 59 60 67 68 69 72 82 83 84 85 86 91 92 93 94 95 96 97"/>
-      <Unknown index="110" dependencies="57 67 68 69 72 82 83 84 85 86 91 92 93 94 95 96 97"/>
-      <Unknown index="111" dependencies="57 86"/>
-      <Unknown index="112" dependencies="53 82"/>
-      <Unknown index="113" dependencies="54 83"/>
-      <Unknown index="114" dependencies="55 84"/>
+      <Unknown index="101" dependencies="94 95 96 97 98 99 100"/>
+      <Unknown index="102" dependencies="94 95 96 97 98 99 100"/>
+      <Unknown index="103" dependencies="94 95 96 97 98 99 100"/>
+      <Unknown index="104" dependencies="61 62 63 70 71 72 75 85 87 89 94 95 96 97 98 99 100"/>
+      <Unknown index="105" dependencies="61 62 63 70 71 72 75 86 88 89 94 95 96 97 98 99 100"/>
+      <Unknown index="106" dependencies="61 62 63 70 71 72 75 85 86 87 88 89 94 95 96 97 98 99 100"/>
+      <Unknown index="107" dependencies="70 71 72 97 98 99 100"/>
+      <Unknown index="108" dependencies="70 71 72 97 98 99 100"/>
+      <Unknown index="109" dependencies="70 71 72 97 98 99 100"/>
+      <Unknown index="110" dependencies="70 71 72 97 98 99 100"/>
+      <Unknown index="111" dependencies="61 62 63 70 71 72 75 85 86 87 88 89 94 95 96 97 98 99 100"/>
+      <Unknown index="112" dependencies="61 62 63 70 71 72 75 85 86 87 88 89 94 95 96 97 98 99 100"/>
+      <Unknown index="113" dependencies="60 70 71 72 75 85 86 87 88 89 94 95 96 97 98 99 100"/>
+      <Unknown index="114" dependencies="60 89"/>
       <Unknown index="115" dependencies="56 85"/>
+      <Unknown index="116" dependencies="57 86"/>
+      <Unknown index="117" dependencies="58 87"/>
+      <Unknown index="118" dependencies="59 88"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="91" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="92" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="93" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="94" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="97" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="104" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="105" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="107" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
-      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="91" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="92" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="93" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="94" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="97" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="104" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="105" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="107" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

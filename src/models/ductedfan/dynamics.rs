@@ -120,7 +120,7 @@ pub struct Evaluation<T: Real = f64> {
     /// Every force but gravity over the mass, body axes, m/s² (an accelerometer at the c.g.;
     /// −g along z in hover and at rest on the ground).
     pub specific_force: Vector3<T>,
-    /// The legs' total normal force, N.
+    /// The ground's total normal force (legs and duct), N.
     pub ground_force: T,
 }
 

@@ -102,7 +102,7 @@ variables! {
         duct_velocity: f64 = output("m/s"),
         /// Rotor thrust k_T rotor_speed^2, along body -z
         thrust: f64 = output("N"),
-        /// Total normal force of the ground on the legs (0 in the air)
+        /// Total normal force of the ground on the legs and the duct (0 in the air)
         ground_force: f64 = output("N"),
     }
 

@@ -1,21 +1,23 @@
-//! Ground contact at the four leg tips: a spring-damper normal force while a tip is below the
-//! surface, N = d (k + λ ḋ) for a depth d (Hunt and Crossley's form: no jump at touchdown; it
-//! pushes, never pulls), and Coulomb friction regularized near zero slip speed
-//! (μN·v/√(v² + v_s²)), so the vehicle can rest, take off and land without events.
+//! Ground contact at the four leg tips and, for a vehicle that tips over, at points around the
+//! two edges of the duct (its lip at the top and its exit at the bottom): at each point a
+//! spring-damper normal force while it is below the surface, N = d (k + λ ḋ) for a depth d
+//! (Hunt and Crossley's form: no jump at touchdown; it pushes, never pulls), and Coulomb
+//! friction regularized near zero slip speed (μN·v/√(v² + v_s²)), so the vehicle can rest,
+//! take off, land and lie on its side without events.
 
 use nalgebra::{Matrix3, Vector3};
 
 use super::params::Ground;
 use crate::math::real::Real;
 
-/// The legs' load on the vehicle, body axes.
+/// The ground's load on the vehicle (through the legs and the duct), body axes.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Contact<T: Real = f64> {
     /// N.
     pub force: Vector3<T>,
     /// About the c.g., N·m.
     pub moment: Vector3<T>,
-    /// Sum of the legs' normal forces, N (0 in the air).
+    /// Sum of the normal forces, N (0 in the air).
     pub normal: T,
 }
 
@@ -39,8 +41,27 @@ pub fn depth<T: Real>(
     pos_ned.z + to_ned.row(2).transpose().dot(leg) + g.ground_height
 }
 
+/// The duct's edges as circles of `RIM_POINTS` contact points: the unit directions of the
+/// points from the duct axis, every 30° from body x.
+pub const RIM_POINTS: usize = 12;
+const HALF_SQRT_3: f64 = 0.866_025_403_784_438_6;
+const RIM: [[f64; 2]; RIM_POINTS] = [
+    [1.0, 0.0],
+    [HALF_SQRT_3, 0.5],
+    [0.5, HALF_SQRT_3],
+    [0.0, 1.0],
+    [-0.5, HALF_SQRT_3],
+    [-HALF_SQRT_3, 0.5],
+    [-1.0, 0.0],
+    [-HALF_SQRT_3, -0.5],
+    [-0.5, -HALF_SQRT_3],
+    [0.0, -1.0],
+    [0.5, -HALF_SQRT_3],
+    [HALF_SQRT_3, -0.5],
+];
+
 /// The contact load for a vehicle at `pos_ned` with body-to-NED matrix `to_ned`, ground
-/// velocity `vel_body` and body rates `omega`.
+/// velocity `vel_body` and body rates `omega`: the legs' and the duct's.
 #[inline]
 pub fn contact<T: Real>(
     pos_ned: &Vector3<T>,
@@ -57,30 +78,65 @@ pub fn contact<T: Real>(
     if !g.ground {
         return total;
     }
+    let at_point = |total: &mut Contact<T>, point: &Vector3<T>| {
+        point_contact(total, pos_ned, to_ned, vel_body, omega, point, g)
+    };
     for leg in g.legs() {
-        let leg = Vector3::from(leg).map(T::from);
-        let d = depth(pos_ned, to_ned, &leg, g);
-        if d.re() <= 0.0 {
+        at_point(&mut total, &Vector3::from(leg).map(T::from));
+    }
+    for z in [-g.duct_top, g.duct_bottom] {
+        // Upright, no point of an edge reaches the ground (the legs hold it up): skip the
+        // circle while even its lowest point is above the surface, its centre's depth plus
+        // the radius times the sine of the duct's tilt (the downward parts of body x and y).
+        let centre = Vector3::new(T::from(0.0), T::from(0.0), T::from(z));
+        let (r20, r21) = (to_ned[(2, 0)].re(), to_ned[(2, 1)].re());
+        let lowest = depth(pos_ned, to_ned, &centre, g).re() + g.duct_radius * r20.hypot(r21);
+        if lowest <= 0.0 {
             continue;
         }
-        let tip_velocity = to_ned * (vel_body + omega.cross(&leg));
-        // Hunt-Crossley: the damping grows with the depth, so the force starts from zero at
-        // touchdown; down is +z: a tip moving down (into the ground) is pushed harder (never
-        // pulled: a NaN pushes nothing either, as max(NaN, 0) = 0 did)
-        let normal = d * (tip_velocity.z * g.ground_damping + g.ground_stiffness);
-        if normal.re().partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
-            continue;
+        for [c, s] in RIM {
+            let point = Vector3::new(
+                T::from(g.duct_radius * c),
+                T::from(g.duct_radius * s),
+                T::from(z),
+            );
+            at_point(&mut total, &point);
         }
-        let (vn, ve) = (tip_velocity.x, tip_velocity.y);
-        let friction = normal * -g.ground_friction
-            / (vn * vn + ve * ve + g.ground_slip_velocity * g.ground_slip_velocity).sqrt();
-        let force_ned = Vector3::new(friction * vn, friction * ve, -normal);
-        let force = to_ned.transpose() * force_ned;
-        total.force += force;
-        total.moment += leg.cross(&force);
-        total.normal += normal;
     }
     total
+}
+
+/// Adds the load of the contact at `point` (body axes) to `total`, if it is below the surface.
+#[inline]
+fn point_contact<T: Real>(
+    total: &mut Contact<T>,
+    pos_ned: &Vector3<T>,
+    to_ned: &Matrix3<T>,
+    vel_body: &Vector3<T>,
+    omega: &Vector3<T>,
+    point: &Vector3<T>,
+    g: &Ground,
+) {
+    let d = depth(pos_ned, to_ned, point, g);
+    if d.re() <= 0.0 {
+        return;
+    }
+    let tip_velocity = to_ned * (vel_body + omega.cross(point));
+    // Hunt-Crossley: the damping grows with the depth, so the force starts from zero at
+    // touchdown; down is +z: a point moving down (into the ground) is pushed harder (never
+    // pulled: a NaN pushes nothing either, as max(NaN, 0) = 0 did)
+    let normal = d * (tip_velocity.z * g.ground_damping + g.ground_stiffness);
+    if normal.re().partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
+        return;
+    }
+    let (vn, ve) = (tip_velocity.x, tip_velocity.y);
+    let friction = normal * -g.ground_friction
+        / (vn * vn + ve * ve + g.ground_slip_velocity * g.ground_slip_velocity).sqrt();
+    let force_ned = Vector3::new(friction * vn, friction * ve, -normal);
+    let force = to_ned.transpose() * force_ned;
+    total.force += force;
+    total.moment += point.cross(&force);
+    total.normal += normal;
 }
 
 #[cfg(test)]
@@ -157,6 +213,50 @@ mod tests {
             &GROUND,
         );
         assert!(c.moment.y < 0.0);
+    }
+
+    /// Rolled 90° right (body y down), the c.g. `sunk` less than the duct's radius above the
+    /// ground.
+    fn on_its_right_side(sunk: f64) -> (Vector3<f64>, Matrix3<f64>) {
+        let to_ned = Matrix3::new(1.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 1.0, 0.0);
+        (Vector3::new(0.0, 0.0, -(GROUND.duct_radius - sunk)), to_ned)
+    }
+
+    #[test]
+    fn lying_on_its_side_the_duct_edges_carry_the_load() {
+        let (pos, to_ned) = on_its_right_side(0.005);
+        let c = contact(&pos, &to_ned, &Vector3::zeros(), &Vector3::zeros(), &GROUND);
+        // the point at 90° of each edge, 5 mm deep; the legs (0.113 m to the side) are clear
+        assert!((c.normal - 2.0 * GROUND.ground_stiffness * 0.005).abs() < 1e-12);
+        assert!((c.force - Vector3::new(0.0, -c.normal, 0.0)).amax() < 1e-12);
+        // the lip is above the c.g. and the exit below it: their moments almost cancel
+        let expected = 0.5 * c.normal * (GROUND.duct_bottom - GROUND.duct_top);
+        assert!((c.moment - Vector3::new(expected, 0.0, 0.0)).amax() < 1e-12);
+        // and it slides on them with friction
+        let sliding = Vector3::new(1.0, 0.0, 0.0);
+        let c = contact(&pos, &to_ned, &sliding, &Vector3::zeros(), &GROUND);
+        assert!(c.force.x < -0.99 * GROUND.ground_friction * c.normal);
+    }
+
+    #[test]
+    fn the_duct_contact_is_differentiated_exactly_in_dual_numbers() {
+        use num_dual::Dual64;
+        // lying on its side, sinking at 0.1 m/s: the normal force's slope in the depth is
+        // (k + λ ḋ) at each of its two points
+        let (pos, to_ned) = on_its_right_side(0.004);
+        let depth = Dual64::new(pos.z, 1.0);
+        let pos = Vector3::new(Dual64::from(0.0), Dual64::from(0.0), depth);
+        let sinking = Vector3::new(0.0, 0.1, 0.0).map(Dual64::from);
+        let c = contact(
+            &pos,
+            &to_ned.map(Dual64::from),
+            &sinking,
+            &Vector3::zeros(),
+            &GROUND,
+        );
+        let slope = 2.0 * (GROUND.ground_stiffness + GROUND.ground_damping * 0.1);
+        assert!((c.normal.re - 0.004 * slope).abs() < 1e-12);
+        assert!((c.normal.eps - slope).abs() < 1e-9, "{}", c.normal.eps);
     }
 
     #[test]

@@ -110,8 +110,9 @@ variables! {
         drag_coefficient_z: f64 = parameter("", 0.771).range(0.0, INF),
     }
 
-    /// The ground and the four landing legs: a spring-damper at each leg tip that pushes (never
-    /// pulls) while the tip is below the surface, with regularized Coulomb friction. Not in the
+    /// The ground, the four landing legs and the duct's edges: a spring-damper at each leg tip
+    /// (and at points around the duct, for a vehicle that tips over) that pushes (never pulls)
+    /// while the point is below the surface, with regularized Coulomb friction. Not in the
     /// paper (which has no landing gear): our choice for the 2.5 kg vehicle.
     #[derive(Clone, Copy, Debug, PartialEq)]
     pub struct Ground {
@@ -137,6 +138,16 @@ variables! {
         // 36 mm below the control vanes' trailing edges (z_v + chord/2 = 0.214 m)
         /// Distance of the leg tips below the c.g.
         leg_depth: f64 = parameter("m", 0.25).range(0.0, INF),
+        // the duct shell of the component model: 0.145 m radius, 0.22 m tall, its lip
+        // 0.106 m above the c.g.
+        /// Outer radius of the duct, where a vehicle that tips over touches the ground: 12
+        /// contact points on each of the duct's two edges, with the legs' stiffness, damping
+        /// and friction
+        duct_radius: f64 = parameter("m", 0.145).range(0.0, INF),
+        /// Height of the duct's lip (its top edge) above the c.g.
+        duct_top: f64 = parameter("m", 0.106),
+        /// Depth of the duct's bottom edge (its exit) below the c.g.
+        duct_bottom: f64 = parameter("m", 0.114),
     }
 }
 

@@ -244,6 +244,79 @@ fn a_controlled_descent_lands_softly_and_comes_to_rest() {
 }
 
 #[test]
+fn sliding_on_its_legs_it_trips_over_and_comes_to_rest_on_its_side() {
+    // On its legs, rotor stopped, sliding forward at 1 m/s: the friction at the leg tips,
+    // 0.25 m below the c.g., trips it over its front legs (mu 0.5 is more than the stance's
+    // half-width over its height, 0.113 / 0.25), and it lands on the duct.
+    let rest = GROUND.leg_depth - PARAMS.mass * PARAMS.gravity / (4.0 * GROUND.ground_stiffness);
+    let mut values = values_with(&[("h_0", rest), ("u_0", 1.0)], &[("trim_mode", 0)]);
+    let mut model = initialized(&mut values);
+    let mut t = 0.0;
+    let mut most_pitch: f64 = 0.0;
+    fly(&mut model, &mut values, &mut t, 10.0, |v| {
+        most_pitch = most_pitch.min(get(v, "theta"))
+    });
+    let (h, theta, phi) = (
+        get(&values, "h"),
+        get(&values, "theta"),
+        get(&values, "phi"),
+    );
+    let tilt = (theta.cos() * phi.cos()).acos().to_degrees();
+    println!(
+        "tripped: pitch down to {:.1} deg; at rest {tilt:.1} deg from upright, c.g. {h:.4} m up, {:.2} m from where it started",
+        most_pitch.to_degrees(),
+        get(&values, "pos_n")
+    );
+    assert!(tilt > 80.0 && tilt < 100.0, "tilted {tilt} deg");
+    assert!(theta < 0.0, "forward");
+    // on the duct, the c.g. about its radius up
+    assert!(
+        h > GROUND.duct_radius - 0.02 && h < GROUND.leg_radius,
+        "{h}"
+    );
+    let speed = ["vel_n", "vel_e", "vel_d"]
+        .map(|n| get(&values, n).abs())
+        .into_iter()
+        .fold(0.0, f64::max);
+    let rate = ["p", "q", "r"]
+        .map(|n| get(&values, n).abs())
+        .into_iter()
+        .fold(0.0, f64::max);
+    assert!(
+        speed < 1e-3 && rate < 1e-3,
+        "still moving: {speed} m/s, {rate} rad/s"
+    );
+    let weight = PARAMS.mass * PARAMS.gravity;
+    assert!((get(&values, "ground_force") - weight).abs() < 1e-3 * weight);
+}
+
+#[test]
+fn laid_on_its_side_it_rests_on_the_duct() {
+    let mut values = values_with(
+        &[
+            ("h_0", GROUND.duct_radius + 0.02),
+            ("phi_0", 0.5 * std::f64::consts::PI),
+        ],
+        &[("trim_mode", 0)],
+    );
+    let mut model = initialized(&mut values);
+    let mut t = 0.0;
+    fly(&mut model, &mut values, &mut t, 5.0, |_| {});
+    let h = get(&values, "h");
+    println!(
+        "on its side: c.g. {h:.4} m up, roll {:.2} deg",
+        get(&values, "phi").to_degrees()
+    );
+    assert!(
+        h > GROUND.duct_radius - 0.02 && h < GROUND.duct_radius,
+        "{h}"
+    );
+    let weight = PARAMS.mass * PARAMS.gravity;
+    assert!((get(&values, "ground_force") - weight).abs() < 1e-3 * weight);
+    assert!(get(&values, "vel_d").abs() < 1e-3 && get(&values, "p").abs() < 1e-3);
+}
+
+#[test]
 fn thirty_seconds_of_hover_hold_position() {
     let mut values = values_with(
         &[
