@@ -30,10 +30,12 @@
 //!   Limited to [rotor_speed_min, rotor_speed_max] and in its rate of change (the spin-up's
 //!   reaction torque yaws the body).
 //! - **Landed** (the guidance says so after a touchdown): the rotor command goes down to
-//!   rotor_speed_min at the rate limit and the integrators are cleared. A ducted fan on its
-//!   short legs in a wind must shed its thrust at once: with thrust near the weight the legs
-//!   carry no friction, the momentum drag (∝ rotor speed) slides it downwind and the legs trip
-//!   it over.
+//!   rotor_speed_min at the rate limit and the integrators are cleared, while the vanes hold
+//!   the attitude level; once the command is down, the vanes go neutral (idle). A ducted fan
+//!   on its short legs in a wind must shed its thrust at once: with thrust near the weight the
+//!   legs carry no friction, the momentum drag (∝ rotor speed) slides it downwind and the legs
+//!   trip it over (their friction, μ = 0.5, exceeds the stance's half-width over the c.g.'s
+//!   height, 0.113 / 0.25 m, so a vehicle sliding toward a pair of legs tips over them).
 //!
 //! Every integrator stops while the command it feeds is saturated in the direction it would
 //! push (conditional integration), and is bounded.
@@ -275,7 +277,12 @@ pub fn step(state: &mut State, u: &Inputs, g: &Gains, dt: f64) -> Commands {
     // speeding the rotor up yaws the body left (−I_th ω̇): yaw it right, negative δr
     let rudder = -demand[2] - g.spin_up_compensation * rotor_acceleration;
     let (vanes, [elevator, aileron, rudder], saturation) =
-        mix(elevator, aileron, rudder, g.vane_limit);
+        if u.landed && rotor_speed <= g.rotor_speed_min {
+            // idle on the legs: no flow over the vanes to hold anything with
+            ([0.0; 4], [0.0; 3], [0.0; 3])
+        } else {
+            mix(elevator, aileron, rudder, g.vane_limit)
+        };
 
     // Conditional integration: not while the angle loop is rate-limited (a large error), nor
     // while the surface is saturated the way the integral would push it. The integral enters

@@ -25,9 +25,11 @@
 //!   **land** descends at `climb_rate` toward `flare_height` above the start altitude (the
 //!   ground, if it started there), at the land rate plus 1/s × the height above it when that
 //!   is less, then at the land rate, and detects the touchdown when, once it has
-//!   been descending at half the land rate or more, the altitude stays `touchdown_margin`
-//!   above its command while the vertical speed is below `touchdown_speed` for
-//!   `touchdown_time`; landed, it commands the altitude `landed_depth`
+//!   been descending at half the land rate or more, the vertical speed is below
+//!   `touchdown_speed` for `touchdown_time` while the altitude is less than
+//!   `touchdown_height` above the start altitude (the legs on the ground the flight started
+//!   from) or stays `touchdown_margin` above its command (elsewhere: a gust that stalls the
+//!   descent for a moment is no touchdown); landed, it commands the altitude `landed_depth`
 //!   below the ground and the tilt to zero, so the altitude controller takes the rotor down.
 
 use nalgebra::Vector2;
@@ -417,8 +419,12 @@ fn land(state: &mut State, u: &Inputs, g: &Gains, rate: f64, dt: f64) -> f64 {
     let flare = state.home_h + g.flare_height;
     let descent = (rate + (state.h_cmd - flare).max(0.0)).min(g.climb_rate.max(rate));
     state.descending |= u.vel_d >= 0.5 * rate;
+    // Stopped on the ground the flight started from (the legs reach it when the c.g. is at
+    // its starting altitude): at once. Anywhere else only a vehicle that stays above its
+    // descending command has found the ground: a gust can stall a descent for a moment.
+    let on_home_ground = u.h - state.home_h < g.touchdown_height;
     let held_up = state.descending
-        && u.h - state.h_cmd > g.touchdown_margin
+        && (on_home_ground || u.h - state.h_cmd > g.touchdown_margin)
         && u.vel_d.abs() < g.touchdown_speed;
     state.touchdown_timer = if held_up {
         state.touchdown_timer + dt
@@ -468,6 +474,7 @@ mod tests {
             yaw_tolerance: 2.0 * DEG,
             liftoff_height: 0.2,
             touchdown_margin: 0.02,
+            touchdown_height: 0.0,
             touchdown_speed: 0.1,
             touchdown_time: 0.05,
             landed_depth: 5.0,
@@ -665,6 +672,70 @@ mod tests {
         );
         until(&mut s, &mission, &u, &g, &mut t, 6, 1.1);
         assert_eq!(s.item, 6, "complete");
+    }
+
+    /// A land item begun at `h` by a flight that started on the ground at `home`, already
+    /// descending at the land rate.
+    fn landing_from(h: f64, home: f64, g: &Gains) -> (Mission, State, Inputs) {
+        let mission = Mission::parse("land").unwrap();
+        let mut u = Inputs {
+            h: home,
+            ..Inputs::default()
+        };
+        let mut s = State::start(&mission, &u, 0.0);
+        (u.h, u.vel_d) = (h, g.land_rate);
+        s.h_cmd = h;
+        s.descending = true;
+        (mission, s, u)
+    }
+
+    #[test]
+    fn on_the_ground_it_started_from_the_touchdown_is_found_at_once_even_tilted_and_ahead_of_the_command(
+    ) {
+        let g = Gains {
+            touchdown_height: 0.15,
+            touchdown_margin: 0.3,
+            ..gains()
+        };
+        // tilted into a wind on its upwind legs, the c.g. 4 cm above its height at the start,
+        // and 4 cm below the command
+        let (mission, mut s, mut u) = landing_from(0.284, 0.244, &g);
+        s.h_cmd = 0.324;
+        u.vel_d = 0.0;
+        let mut t = 0.0;
+        while !s.landed {
+            t += 0.01;
+            step(&mut s, &mission, &u, &g, t, 0.01);
+            assert!(t < 0.5, "no touchdown");
+        }
+        assert!((t - g.touchdown_time).abs() < 0.015, "found after {t} s");
+    }
+
+    #[test]
+    fn a_descent_stalled_by_a_gust_in_the_air_is_no_touchdown() {
+        let g = Gains {
+            touchdown_height: 0.15,
+            touchdown_margin: 0.3,
+            ..gains()
+        };
+        // 0.8 m up, the descent stalled for 0.2 s, the command 7 cm below
+        let (mission, mut s, mut u) = landing_from(0.8, 0.244, &g);
+        s.h_cmd = 0.73;
+        u.vel_d = 0.05;
+        for k in 1..=20 {
+            step(&mut s, &mission, &u, &g, k as f64 * 0.01, 0.01);
+            // the command descends on: 7 cm + 0.2 s x 0.3 m/s stays short of the margin, and
+            // 0.8 m is far above the ground it started from
+            assert!(!s.landed, "landed in the air at {} s", k as f64 * 0.01);
+        }
+        // with the margin of 2 cm it was a touchdown
+        let (mission, mut s, mut u) = landing_from(0.8, 0.244, &gains());
+        s.h_cmd = 0.73;
+        u.vel_d = 0.05;
+        for k in 1..=20 {
+            step(&mut s, &mission, &u, &gains(), k as f64 * 0.01, 0.01);
+        }
+        assert!(s.landed);
     }
 
     #[test]

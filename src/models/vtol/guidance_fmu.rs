@@ -68,10 +68,12 @@ variables! {
         yaw_tolerance: f64 = parameter("rad", 2.0 * DEG).range(0.0, PI),
         /// A takeoff commands no tilt until this far above where it began (the legs are on the ground)
         liftoff_height: f64 = parameter("m", 0.1).range(0.0, INF),
-        /// Touchdown: the altitude stays this far above the descending altitude command ...
-        touchdown_margin: f64 = parameter("m", 0.02).range(0.0, INF),
-        /// ... with a vertical speed below this ...
-        touchdown_speed: f64 = parameter("m/s", 0.1).range(0.0, INF),
+        /// Touchdown: the altitude is less than this above the altitude at initialization (the ground the flight started from, on which the legs stand at that altitude) ...
+        touchdown_height: f64 = parameter("m", 0.15).range(0.0, INF),
+        /// ... or, elsewhere, stays this far above the descending altitude command (more than a gust that stalls the descent in the air leaves) ...
+        touchdown_margin: f64 = parameter("m", 0.3).range(0.0, INF),
+        /// ... with a vertical speed below this (the legs' bounce and the sensor's noise stay below it) ...
+        touchdown_speed: f64 = parameter("m/s", 0.15).range(0.0, INF),
         /// ... for this long; a land followed by more items ends this long after the touchdown
         touchdown_time: f64 = parameter("s", 0.05).range(0.0, INF),
         /// Landed, the altitude command is this far below the vehicle, so the altitude controller takes the rotor down
