@@ -267,13 +267,6 @@ impl RigidBody {
     }
 }
 
-/// Whether every number of `values` is finite, without a branch per number: `v · 0` is 0
-/// for a finite `v` and NaN for an infinite or NaN one, and a sum with a NaN is NaN.
-#[inline]
-pub fn all_finite(values: &[f64]) -> bool {
-    values.iter().fold(0.0, |sum, v| sum + v * 0.0) == 0.0
-}
-
 /// Body-axis velocity (u, v, w) of airspeed `vt`, angle of attack `alpha` and sideslip `beta`.
 #[inline]
 pub fn body_velocity<T: Real>(vt: T, alpha: T, beta: T) -> Vector3<T> {
@@ -285,7 +278,7 @@ pub fn body_velocity<T: Real>(vt: T, alpha: T, beta: T) -> Vector3<T> {
 /// Airspeed, angle of attack and sideslip `(vt, alpha, beta)` of a body-axis air velocity:
 /// `alpha = atan2(w, u)`, `beta = atan2(v, √(u² + w²))`. All three are 0 at zero airspeed. A
 /// ducted fan reads them as an aeroplane would: in a vertical climb alpha is −90°.
-#[inline(always)]
+#[inline]
 pub fn air_angles<T: Real>(v_air: &Vector3<T>) -> (T, T, T) {
     let uw2 = v_air.x * v_air.x + v_air.z * v_air.z;
     if T::DUAL && uw2.re() == 0.0 {
@@ -295,9 +288,9 @@ pub fn air_angles<T: Real>(v_air: &Vector3<T>) -> (T, T, T) {
     }
     let uw = uw2.sqrt();
     let vt = (uw * uw + v_air.y * v_air.y).sqrt();
-    let alpha = v_air.z.atan2_fast(v_air.x);
+    let alpha = v_air.z.atan2(v_air.x);
     // beta = asin(v / vt), as an atan2: no domain to leave by rounding, and cheaper here.
-    let beta = v_air.y.atan2_fast(uw);
+    let beta = v_air.y.atan2(uw);
     (vt, alpha, beta)
 }
 
@@ -617,28 +610,8 @@ impl<S: PlantState> Integrated<S> {
     }
 
     /// Whether the state, as integrated, is finite.
-    #[inline]
     pub fn body_is_finite(&self) -> bool {
-        let (x, q) = (self.state.body(), &self.quaternion.coords);
-        all_finite(&[
-            x.pos_ned.x,
-            x.pos_ned.y,
-            x.pos_ned.z,
-            x.vel_body.x,
-            x.vel_body.y,
-            x.vel_body.z,
-            x.omega.x,
-            x.omega.y,
-            x.omega.z,
-            q.x,
-            q.y,
-            q.z,
-            q.w,
-            x.attitude.coords.x,
-            x.attitude.coords.y,
-            x.attitude.coords.z,
-            x.attitude.coords.w,
-        ])
+        self.state.body().is_finite() && self.quaternion.coords.iter().all(|v| v.is_finite())
     }
 
     /// The rigid body's part of a saved state: position, velocity, the attitude quaternion
@@ -805,24 +778,6 @@ mod tests {
         bad = saved;
         bad[0] = f64::NAN;
         assert!(load_body(&bad).unwrap_err().contains("non-finite"));
-    }
-
-    #[test]
-    fn all_finite_finds_an_infinity_or_a_nan_anywhere() {
-        let mut values = [1.0, -0.0, f64::MAX, f64::MIN_POSITIVE, -3e300];
-        assert!(all_finite(&values));
-        for bad in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
-            for i in 0..values.len() {
-                let kept = values[i];
-                values[i] = bad;
-                assert!(!all_finite(&values), "{bad} at {i}");
-                values[i] = kept;
-            }
-        }
-        let mut x = Integrated::new(tumbling());
-        assert!(x.body_is_finite());
-        x.state.omega.y = f64::NAN;
-        assert!(!x.body_is_finite());
     }
 
     #[test]

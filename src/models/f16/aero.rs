@@ -117,7 +117,7 @@ impl<T: Real> TableInputs<T> {
 /// `vt` (m/s), about the airframe's c.g. `af.xcg`.
 ///
 /// The rate damping divides by `vt`: at `vt = 0` the result is NaN or infinite.
-#[inline(never)]
+#[inline]
 pub fn coefficients<T: Real>(
     alpha: T,
     beta: T,

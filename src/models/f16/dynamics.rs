@@ -155,7 +155,7 @@ pub struct Evaluation<T: Real = f64> {
 /// the ground velocity (for a constant wind the same as the book's equations applied to the
 /// air-relative velocity). Never panics: at zero airspeed the outputs are NaN (the caller must
 /// refuse such a state).
-#[inline(always)]
+#[inline]
 pub fn evaluate<T: Real>(
     x: &State<T>,
     u: &Controls<T>,
