@@ -285,14 +285,14 @@ def test_a_failed_run_has_the_metrics_its_flight_up_to_the_failure_fixes(tmp_pat
 
 def test_the_mission_metrics_of_a_flight_that_stopped_are_those_it_had_flown():
     from flightfmu.runner import run
-    from flightfmu.vtol import mission_figures
+    from flightfmu.vtol import HOVER_PHASES, mission_figures
 
     c = campaign.load(os.path.join(ROOT, "campaigns", "ductedfan_mission.toml"), dist=os.path.join(ROOT, "dist"))
     rows = run(dist("DuctedFanMission.ssp"), stop=120.0, step=0.01)
     whole = {m.name: m(rows) for m in c.metrics}
     t, phase = rows["time"], rows["Guidance.phase"]
     touchdown = mission_figures(rows)["touchdown"]["time"]
-    landing = t[phase == phase.max()][0]  # every hover over, not yet down
+    landing = t[phase > HOVER_PHASES[-1]][0]  # every hover over, not yet down
     assert landing < touchdown
 
     def cut(time):
