@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="F16" guid="{fcc1b875-bbb7-492b-44ce-fa0d397a0fca}" description="Stevens &amp; Lewis F-16 6-DOF nonlinear plant (NASA TP-1538 data) with servos, engine power lag, standard atmosphere, wind input and trim at initialization" version="0.1.0" generationTool="flightfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="F16" guid="{8af77801-3ac9-205e-1870-b0c8ca3d71d5}" description="Stevens &amp; Lewis F-16 6-DOF nonlinear plant (NASA TP-1538 data) with servos, engine power lag, standard atmosphere, wind input and trim at initialization" version="0.1.0" generationTool="flightfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="F16" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="F16" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -385,16 +385,16 @@
       <Unknown index="80" dependencies="70 71 72 73 74 75 76"/>
       <Unknown index="81" dependencies="70 71 72 73 74 75 76"/>
       <Unknown index="82" dependencies="70 71 72 73 74 75 76"/>
-      <Unknown index="83" dependencies="34 35 36 44 45 48 61 70 71 72 73 74 75 76 77"/>
-      <Unknown index="84" dependencies="34 35 36 43 45 48 70 71 72 73 74 75 76 78 79"/>
-      <Unknown index="85" dependencies="34 35 36 43 44 48 70 71 72 73 74 75 76 77"/>
+      <Unknown index="83" dependencies="31 34 35 36 44 45 48 61 70 71 72 73 74 75 76 77"/>
+      <Unknown index="84" dependencies="32 33 34 35 36 43 45 48 70 71 72 73 74 75 76 78 79"/>
+      <Unknown index="85" dependencies="31 34 35 36 43 44 48 70 71 72 73 74 75 76 77"/>
       <Unknown index="86" dependencies="43 44 45 73 74 75 76"/>
       <Unknown index="87" dependencies="43 44 45 73 74 75 76"/>
       <Unknown index="88" dependencies="43 44 45 73 74 75 76"/>
       <Unknown index="89" dependencies="43 44 45 73 74 75 76"/>
-      <Unknown index="90" dependencies="34 35 36 43 44 45 48 70 71 72 73 74 75 76 78 79"/>
-      <Unknown index="91" dependencies="34 35 36 43 44 45 48 70 71 72 73 74 75 76 77"/>
-      <Unknown index="92" dependencies="34 35 36 43 44 45 48 70 71 72 73 74 75 76 78 79"/>
+      <Unknown index="90" dependencies="32 33 34 35 36 43 44 45 48 70 71 72 73 74 75 76 78 79"/>
+      <Unknown index="91" dependencies="31 34 35 36 43 44 45 48 70 71 72 73 74 75 76 77"/>
+      <Unknown index="92" dependencies="32 33 34 35 36 43 44 45 48 70 71 72 73 74 75 76 78 79"/>
       <Unknown index="93" dependencies="30 61"/>
       <Unknown index="94" dependencies="31 77"/>
       <Unknown index="95" dependencies="32 78"/>

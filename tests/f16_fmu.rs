@@ -958,3 +958,39 @@ fn co_simulation_answers_with_the_model_exchange_partials_and_the_structure_is_e
     println!("{declared_count} of {all} dependencies declared");
     assert!(declared_count < all / 2, "{declared_count} of {all}");
 }
+
+#[test]
+fn without_servos_co_simulation_answers_only_declared_partials() {
+    // With actuators = false (Co-Simulation only) the deflections follow the commands: the
+    // accelerations depend on them (declared), the outputs (held between communication
+    // points) do not.
+    let fmu = Fmu::load("F16", "cs-no-servos");
+    let mut cs = fmu.instantiate("cs");
+    assert_eq!(cs.setup(0.0), fmi2OK);
+    assert_eq!(cs.enter_init(), fmi2OK);
+    assert_eq!(cs.set_boolean("actuators", false), fmi2OK);
+    assert_eq!(cs.exit_init(), fmi2OK, "{:?}", cs.messages());
+    fly_trimmed(&cs);
+    let knowns: Vec<u32> = (fmu.state_names().iter().map(|s| fmu.vr(s)))
+        .chain(INPUTS.iter().map(|i| fmu.vr(i)))
+        .collect();
+    let declared = fmu.declared_dependencies();
+    let unknowns: Vec<u32> = declared.iter().map(|(vr, _)| *vr).collect();
+    let commands: Vec<u32> = INPUTS[..4].iter().map(|i| fmu.vr(i)).collect();
+    let mut on_commands = 0;
+    for known in &knowns {
+        let (status, column) = cs.directional_derivative(&unknowns, &[*known], &[1.0]);
+        assert_eq!(status, fmi2OK, "{}", cs.last_message());
+        for ((unknown, on), d) in declared.iter().zip(column) {
+            if d != 0.0 {
+                assert!(
+                    on.as_ref().unwrap().contains(known),
+                    "d {unknown} / d {known} = {d} is not declared"
+                );
+                on_commands += usize::from(commands.contains(known));
+            }
+        }
+    }
+    println!("{on_commands} partials on the commands, all declared");
+    assert!(on_commands > 4, "{on_commands}");
+}

@@ -84,6 +84,19 @@ impl StateSpace<NX, NU, NY> for Aircraft {
         }
 
         if let Some(outputs) = y {
+            // Without servos the deflections follow the commands. The outputs do not (in
+            // Co-Simulation, the only interface without servos, they are held from one
+            // communication point to the next, and the model structure declares no output
+            // on a command): their partials are those of deflections held constant.
+            let (deflection, e) = if self.actuators || !T::DUAL {
+                (deflection, e)
+            } else {
+                let held = deflection.map(|d| T::from(d.re()));
+                (
+                    held,
+                    evaluate(&state, &controls(held), &wind, &self.airframe),
+                )
+            };
             outputs[..BODY_OUTPUTS].copy_from_slice(&body_output_values(
                 &state.body,
                 &e.v_air,
@@ -114,11 +127,12 @@ pub fn state_vector(s: &State, servos: &Vector3<f64>, quaternion: &Quaternion<f6
     x
 }
 
-/// Which derivatives and outputs depend on which states and inputs (`[unknown][known]`), for
-/// the aircraft with its servos (the only configuration of Model Exchange): the non-zero
-/// entries of the exact Jacobian at generic points, off trim, off every symmetry, with the
-/// quaternion off the unit sphere, in the engine's regimes below and in the afterburner,
-/// every servo inside its limits.
+/// Which derivatives and outputs depend on which states and inputs (`[unknown][known]`): the
+/// non-zero entries of the exact Jacobian at generic points, off trim, off every symmetry,
+/// with the quaternion off the unit sphere, in the engine's regimes below and in the
+/// afterburner, every servo inside its limits, with the servos and without (Co-Simulation's
+/// `actuators = false`, where the accelerations follow the commands directly; the outputs
+/// do not, see [`Aircraft`]'s `evaluate`).
 pub fn structure() -> Vec<Vec<bool>> {
     let deg = std::f64::consts::PI / 180.0;
     let servo = |limit: f64, rate: f64| Servo {
@@ -126,9 +140,9 @@ pub fn structure() -> Vec<Vec<bool>> {
         limit: limit * deg,
         rate_limit: rate * deg,
     };
-    let aircraft = Aircraft {
+    let aircraft = |actuators| Aircraft {
         airframe: Airframe::new(0.33),
-        actuators: true,
+        actuators,
         servos: [servo(25.0, 60.0), servo(21.5, 80.0), servo(30.0, 120.0)],
     };
     let point = |h: f64, power: f64, throttle: f64, sign: f64| {
@@ -168,7 +182,13 @@ pub fn structure() -> Vec<Vec<bool>> {
         point(6100.0, 75.0, 0.93, -1.0),
         point(400.0, 20.0, 0.2, 1.0),
     ];
-    aircraft.sparsity(&points)
+    let mut depends = aircraft(true).sparsity(&points);
+    for (with, without) in depends.iter_mut().zip(aircraft(false).sparsity(&points)) {
+        for (a, b) in with.iter_mut().zip(without) {
+            *a |= b;
+        }
+    }
+    depends
 }
 
 #[cfg(test)]
@@ -228,7 +248,10 @@ mod tests {
             _ => 1e-4,
         });
         let step_u = std::array::from_fn(|j| if j >= 4 { 1e-2 } else { 1e-4 });
-        let worst = largest_difference(a, (x, u), (&step_x, &step_u), |_, _| true);
+        // Without servos the outputs' partials on the commands are those of held deflections
+        // (0), not the f64 function's (checked below).
+        let held = |i: usize, j: usize| !a.actuators && i >= NX && (NX..NX + 4).contains(&j);
+        let worst = largest_difference(a, (x, u), (&step_x, &step_u), |i, j| !held(i, j));
         assert!(worst < 1e-6, "{worst:.2e}");
     }
 
@@ -308,6 +331,48 @@ mod tests {
         // no output depends directly on a command with the servos on
         for row in &l.d {
             assert!(row[..4].iter().all(|v| *v == 0.0));
+        }
+    }
+
+    #[test]
+    fn without_servos_the_accelerations_follow_the_commands_and_the_outputs_do_not() {
+        let (a, x, u) = trimmed(TrimKind::Turn { turn_rate: 0.05 }, 0.30, false);
+        let l = a.linear(&x, &u);
+        // der(q) on the elevator, der(p) on the aileron, der(r) on the rudder
+        for (i, command) in [(11, 1), (10, 2), (12, 3)] {
+            assert!(
+                l.b[i][command] != 0.0,
+                "{}",
+                Aircraft::entry_name(i, NX + command)
+            );
+        }
+        for (i, row) in l.d.iter().enumerate() {
+            assert!(
+                row[..4].iter().all(|v| *v == 0.0),
+                "{}",
+                Aircraft::OUTPUTS[i]
+            );
+        }
+        // the values are those of the deflections that follow the commands
+        let (_, y) = a.derivatives_and_outputs(&x, &u);
+        let (_, y_dual, _) = a.jacobian(&x, &u);
+        assert_eq!(y, y_dual);
+        // and the model structure declares every partial of either setting
+        let declared = structure();
+        for servos in [true, false] {
+            let aircraft = Aircraft {
+                actuators: servos,
+                ..a
+            };
+            for (i, row) in aircraft.linear(&x, &u).rows().iter().enumerate() {
+                for (j, v) in row.iter().enumerate() {
+                    assert!(
+                        *v == 0.0 || declared[i][j],
+                        "{}",
+                        Aircraft::entry_name(i, j)
+                    );
+                }
+            }
         }
     }
 }
