@@ -3,6 +3,8 @@
 //! hovering 10 m up in a light wind. `cargo xtask bench` (release, criterion) puts them in its
 //! table.
 
+mod harness;
+
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use flightfmu::fmi::{api, ffi, Log, Model, Values};
 use flightfmu::models::ductedfan::dynamics::{evaluate, Commands, Plant};
@@ -16,33 +18,6 @@ use nalgebra::{Vector3, Vector4};
 
 /// Hovering this high, so that the legs do not touch the ground.
 const ALTITUDE: f64 = 10.0;
-
-type VariadicLogger = unsafe extern "C" fn(
-    ffi::fmi2ComponentEnvironment,
-    ffi::fmi2String,
-    ffi::fmi2Status,
-    ffi::fmi2String,
-    ffi::fmi2String,
-    ...
-);
-type SilentLogger = unsafe extern "C" fn(
-    ffi::fmi2ComponentEnvironment,
-    ffi::fmi2String,
-    ffi::fmi2Status,
-    ffi::fmi2String,
-    ffi::fmi2String,
-);
-
-/// Reads none of its arguments, so taking fewer than the caller passes is harmless in the C
-/// calling conventions of the platforms benchmarked here.
-unsafe extern "C" fn silent(
-    _env: ffi::fmi2ComponentEnvironment,
-    _name: ffi::fmi2String,
-    _status: ffi::fmi2Status,
-    _category: ffi::fmi2String,
-    _format: ffi::fmi2String,
-) {
-}
 
 /// The model hover-trimmed at `ALTITUDE`, with its rotor commanded to the hover speed.
 fn hovering() -> (DuctedFan, Values) {
@@ -89,79 +64,30 @@ fn benches(c: &mut Criterion) {
     // Flights restart from the trim every 2000 steps (2 s), so that the hover is measured.
     let (start, values) = hovering();
     let h = VARIABLES.initialization.read(&values).solver_step;
-    c.bench_function(
-        "ductedfan RK4 step (rigid body, rotor, servos, ground)",
-        |b| {
-            b.iter_custom(|iters| {
-                let mut fan = start.clone();
-                let clock = std::time::Instant::now();
-                for k in 0..iters {
-                    if k % 2000 == 0 {
-                        fan = start.clone();
-                    }
-                    fan.advance(0.0, h, black_box(&values)).unwrap();
-                }
-                clock.elapsed()
-            })
-        },
-    );
+    let name = "ductedfan RK4 step (rigid body, rotor, servos, ground)";
+    harness::bench_steps(c, name, &start, |fan| {
+        fan.advance(0.0, h, black_box(&values)).unwrap()
+    });
 
     // The whole C path of fmi2DoStep: pointer checks, call order, step, outputs.
-    let info = DuctedFan::info();
-    let name = c"bench";
-    let guid = std::ffi::CString::new(info.guid()).unwrap();
-    let callbacks = ffi::fmi2CallbackFunctions {
-        // fmi2Instantiate refuses a NULL logger; this one drops every message.
-        logger: Some(unsafe { std::mem::transmute::<SilentLogger, VariadicLogger>(silent) }),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
     let h_0 = [VARIABLES.initialization.vr(Initialization::h_0)];
     let rotor = [VARIABLES.inputs.vr(Inputs::rotor_speed_cmd)];
     let trim_rotor = [VARIABLES.trim.vr(TrimOutputs::trim_rotor_speed)];
+    let instance = harness::instantiate::<DuctedFan>(ffi::fmi2CoSimulation);
     unsafe {
-        let inst = api::instantiate::<DuctedFan>(
-            name.as_ptr(),
-            ffi::fmi2CoSimulation,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &callbacks,
-            0,
-            0,
-        );
-        assert!(!inst.is_null());
-        api::setup_experiment::<DuctedFan>(inst, 0, 0.0, 0.0, 0, 0.0);
-        api::set_real::<DuctedFan>(inst, h_0.as_ptr(), 1, [ALTITUDE].as_ptr());
-        api::enter_initialization_mode::<DuctedFan>(inst);
-        api::exit_initialization_mode::<DuctedFan>(inst);
+        api::set_real::<DuctedFan>(instance, h_0.as_ptr(), 1, [ALTITUDE].as_ptr());
+        api::enter_initialization_mode::<DuctedFan>(instance);
+        api::exit_initialization_mode::<DuctedFan>(instance);
         let mut speed = [0.0];
-        api::get_real::<DuctedFan>(inst, trim_rotor.as_ptr(), 1, speed.as_mut_ptr());
-        api::set_real::<DuctedFan>(inst, rotor.as_ptr(), 1, speed.as_ptr());
-        let mut trimmed_state: ffi::fmi2FMUstate = std::ptr::null_mut();
-        api::get_fmu_state::<DuctedFan>(inst, &mut trimmed_state);
-        c.bench_function(
-            "ductedfan fmi2DoStep of 0.001 s (one RK4 step and all outputs)",
-            |b| {
-                b.iter_custom(|iters| {
-                    let mut t = 0.0;
-                    let clock = std::time::Instant::now();
-                    for k in 0..iters {
-                        if k % 2000 == 0 {
-                            api::set_fmu_state::<DuctedFan>(inst, trimmed_state);
-                            t = 0.0;
-                        }
-                        assert_eq!(api::do_step::<DuctedFan>(inst, t, 0.001, 1), ffi::fmi2OK);
-                        t += 0.001;
-                    }
-                    clock.elapsed()
-                })
-            },
-        );
-        api::free_fmu_state::<DuctedFan>(inst, &mut trimmed_state);
-        api::free_instance::<DuctedFan>(inst);
+        api::get_real::<DuctedFan>(instance, trim_rotor.as_ptr(), 1, speed.as_mut_ptr());
+        api::set_real::<DuctedFan>(instance, rotor.as_ptr(), 1, speed.as_ptr());
     }
+    harness::bench_do_steps::<DuctedFan>(
+        c,
+        "ductedfan fmi2DoStep of 0.001 s (one RK4 step and all outputs)",
+        instance,
+        0.001,
+    );
 }
 
 criterion_group!(ductedfan, benches);

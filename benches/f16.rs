@@ -1,6 +1,8 @@
 //! How fast the F-16 flies: one derivative evaluation, one RK4 step of the whole plant, one
 //! fmi2DoStep through the C-API layer. `cargo xtask bench` (release, criterion).
 
+mod harness;
+
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use flightfmu::fmi::{api, ffi, Log, Model, Values};
 use flightfmu::math::control::Servo;
@@ -12,33 +14,6 @@ use flightfmu::models::f16::F16;
 use nalgebra::Vector3;
 
 /// A trimmed F-16 with its trim inputs set, and its values.
-type VariadicLogger = unsafe extern "C" fn(
-    ffi::fmi2ComponentEnvironment,
-    ffi::fmi2String,
-    ffi::fmi2Status,
-    ffi::fmi2String,
-    ffi::fmi2String,
-    ...
-);
-type SilentLogger = unsafe extern "C" fn(
-    ffi::fmi2ComponentEnvironment,
-    ffi::fmi2String,
-    ffi::fmi2Status,
-    ffi::fmi2String,
-    ffi::fmi2String,
-);
-
-/// Reads none of its arguments, so taking fewer than the caller passes is harmless in the C
-/// calling conventions of the platforms benchmarked here.
-unsafe extern "C" fn silent(
-    _env: ffi::fmi2ComponentEnvironment,
-    _name: ffi::fmi2String,
-    _status: ffi::fmi2Status,
-    _category: ffi::fmi2String,
-    _format: ffi::fmi2String,
-) {
-}
-
 fn trimmed() -> (F16, Values) {
     let mut values = Values::start(Variables::ALL);
     let mut f16 = F16::new();
@@ -135,109 +110,57 @@ fn benches(c: &mut Criterion) {
     // never drifts far from where it is measured.
     let (start, values) = trimmed();
     let h = VARIABLES.parameters.read(&values).solver_step;
-    c.bench_function("f16 RK4 step (airframe, servos, engine)", |b| {
-        b.iter_custom(|iters| {
-            let mut f16 = start.clone();
-            let clock = std::time::Instant::now();
-            for k in 0..iters {
-                if k % 2000 == 0 {
-                    f16 = start.clone();
-                }
-                f16.advance(0.0, h, black_box(&values)).unwrap();
-            }
-            clock.elapsed()
-        })
-    });
+    harness::bench_steps(
+        c,
+        "f16 RK4 step (airframe, servos, engine)",
+        &start,
+        |f16| f16.advance(0.0, h, black_box(&values)).unwrap(),
+    );
 
     // The whole C path of fmi2DoStep: pointer checks, call order, step, outputs.
-    let info = F16::info();
-    let name = c"bench";
-    let guid = std::ffi::CString::new(info.guid()).unwrap();
-    let callbacks = ffi::fmi2CallbackFunctions {
-        // fmi2Instantiate refuses a NULL logger; this one drops every message.
-        logger: Some(unsafe { std::mem::transmute::<SilentLogger, VariadicLogger>(silent) }),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
-    unsafe {
-        let inst = api::instantiate::<F16>(
-            name.as_ptr(),
-            ffi::fmi2CoSimulation,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &callbacks,
-            0,
-            0,
-        );
-        assert!(!inst.is_null());
-        api::setup_experiment::<F16>(inst, 0, 0.0, 0.0, 0, 0.0);
-        api::enter_initialization_mode::<F16>(inst);
-        api::exit_initialization_mode::<F16>(inst);
-        let (trims, inputs) = (
-            [
-                TrimOutputs::trim_throttle,
-                TrimOutputs::trim_elevator,
-                TrimOutputs::trim_aileron,
-                TrimOutputs::trim_rudder,
-            ]
-            .map(|field| VARIABLES.trim.vr(field)),
-            [
-                Inputs::throttle_cmd,
-                Inputs::elevator_cmd,
-                Inputs::aileron_cmd,
-                Inputs::rudder_cmd,
-            ]
-            .map(|field| VARIABLES.inputs.vr(field)),
-        );
+    let (trims, inputs) = (
+        [
+            TrimOutputs::trim_throttle,
+            TrimOutputs::trim_elevator,
+            TrimOutputs::trim_aileron,
+            TrimOutputs::trim_rudder,
+        ]
+        .map(|field| VARIABLES.trim.vr(field)),
+        [
+            Inputs::throttle_cmd,
+            Inputs::elevator_cmd,
+            Inputs::aileron_cmd,
+            Inputs::rudder_cmd,
+        ]
+        .map(|field| VARIABLES.inputs.vr(field)),
+    );
+    // initialized (trimmed), flying with the trim's inputs
+    let trimmed_instance = |kind| unsafe {
+        let instance = harness::instantiate::<F16>(kind);
+        api::enter_initialization_mode::<F16>(instance);
+        api::exit_initialization_mode::<F16>(instance);
+        if kind == ffi::fmi2ModelExchange {
+            let mut event_info = std::mem::zeroed::<ffi::fmi2EventInfo>();
+            api::new_discrete_states::<F16>(instance, &mut event_info);
+            api::enter_continuous_time_mode::<F16>(instance);
+        }
         let mut u = [0.0; 4];
-        api::get_real::<F16>(inst, trims.as_ptr(), 4, u.as_mut_ptr());
-        api::set_real::<F16>(inst, inputs.as_ptr(), 4, u.as_ptr());
-        let mut trimmed_state: ffi::fmi2FMUstate = std::ptr::null_mut();
-        api::get_fmu_state::<F16>(inst, &mut trimmed_state);
-        c.bench_function(
-            "fmi2DoStep of 0.005 s (one RK4 step and all outputs)",
-            |b| {
-                b.iter_custom(|iters| {
-                    let mut t = 0.0;
-                    let clock = std::time::Instant::now();
-                    for k in 0..iters {
-                        if k % 2000 == 0 {
-                            api::set_fmu_state::<F16>(inst, trimmed_state);
-                            t = 0.0;
-                        }
-                        assert_eq!(api::do_step::<F16>(inst, t, 0.005, 1), ffi::fmi2OK);
-                        t += 0.005;
-                    }
-                    clock.elapsed()
-                })
-            },
-        );
-        api::free_fmu_state::<F16>(inst, &mut trimmed_state);
-        api::free_instance::<F16>(inst);
+        api::get_real::<F16>(instance, trims.as_ptr(), 4, u.as_mut_ptr());
+        api::set_real::<F16>(instance, inputs.as_ptr(), 4, u.as_ptr());
+        instance
+    };
+    harness::bench_do_steps::<F16>(
+        c,
+        "fmi2DoStep of 0.005 s (one RK4 step and all outputs)",
+        trimmed_instance(ffi::fmi2CoSimulation),
+        0.005,
+    );
 
+    unsafe {
         // Model Exchange through the C path: the derivatives, and the whole Jacobian of the
         // derivatives and outputs by the 17 states and 7 inputs as an importer gets it, one
         // fmi2GetDirectionalDerivative per known.
-        let me = api::instantiate::<F16>(
-            name.as_ptr(),
-            ffi::fmi2ModelExchange,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &callbacks,
-            0,
-            0,
-        );
-        assert!(!me.is_null());
-        api::setup_experiment::<F16>(me, 0, 0.0, 0.0, 0, 0.0);
-        api::enter_initialization_mode::<F16>(me);
-        api::exit_initialization_mode::<F16>(me);
-        let mut event_info = std::mem::zeroed::<ffi::fmi2EventInfo>();
-        api::new_discrete_states::<F16>(me, &mut event_info);
-        api::enter_continuous_time_mode::<F16>(me);
-        api::get_real::<F16>(me, trims.as_ptr(), 4, u.as_mut_ptr());
-        api::set_real::<F16>(me, inputs.as_ptr(), 4, u.as_ptr());
+        let me = trimmed_instance(ffi::fmi2ModelExchange);
         let mut dx = [0.0; 17];
         c.bench_function("fmi2GetDerivatives of the F-16 (17 states)", |b| {
             b.iter(|| {
