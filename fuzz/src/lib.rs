@@ -336,6 +336,47 @@ fn pointer_mut<T>(v: &mut [T], null: bool) -> *mut T {
 
 /// A string variable's value for the fuzzer: the file parameters get only "" or a path that
 /// does not exist, so that no input makes the FMU read the machine's files (/dev/zero).
+/// A typed fmi2Get* call `get`: the references `vrs` (their pointer NULL when the next byte
+/// is 0) into `out` (NULL when `null`).
+unsafe fn get<T>(
+    get: GetFunction<T>,
+    c: fmi2Component,
+    b: &mut Bytes,
+    vrs: &[u32],
+    out: &mut [T],
+    null: bool,
+) -> fmi2Status {
+    get(
+        c,
+        pointer(vrs, b.u8() == 0),
+        vrs.len(),
+        pointer_mut(out, null),
+    )
+}
+
+/// A typed fmi2Set* call `set`: `values` (NULL when `null`) to the references `vrs` (their
+/// pointer NULL when the next byte is 0).
+unsafe fn set<T>(
+    set: SetFunction<T>,
+    c: fmi2Component,
+    b: &mut Bytes,
+    vrs: &[u32],
+    values: &[T],
+    null: bool,
+) -> fmi2Status {
+    set(
+        c,
+        pointer(vrs, b.u8() == 0),
+        vrs.len(),
+        pointer(values, null),
+    )
+}
+
+type GetFunction<T> =
+    unsafe fn(fmi2Component, *const fmi2ValueReference, usize, *mut T) -> fmi2Status;
+type SetFunction<T> =
+    unsafe fn(fmi2Component, *const fmi2ValueReference, usize, *const T) -> fmi2Status;
+
 fn string_value(v: Option<&Variable>, b: &mut Bytes) -> CString {
     match v {
         Some(v) if v.name.ends_with("_file") => {
@@ -744,12 +785,7 @@ unsafe fn call<M: Model>(b: &mut Bytes, vars: &Variables, w: &mut World) {
             let mut out = vec![0.0; vrs.len()];
             check(
                 "fmi2GetReal",
-                api::get_real::<M>(
-                    c,
-                    pointer(&vrs, b.u8() == 0),
-                    vrs.len(),
-                    pointer_mut(&mut out, null),
-                ),
+                get(api::get_real::<M>, c, b, &vrs, &mut out, null),
             );
         }
         10 => {
@@ -757,12 +793,7 @@ unsafe fn call<M: Model>(b: &mut Bytes, vars: &Variables, w: &mut World) {
             let mut out = vec![0; vrs.len()];
             check(
                 "fmi2GetInteger",
-                api::get_integer::<M>(
-                    c,
-                    pointer(&vrs, b.u8() == 0),
-                    vrs.len(),
-                    pointer_mut(&mut out, null),
-                ),
+                get(api::get_integer::<M>, c, b, &vrs, &mut out, null),
             );
         }
         11 => {
@@ -770,12 +801,7 @@ unsafe fn call<M: Model>(b: &mut Bytes, vars: &Variables, w: &mut World) {
             let mut out = vec![0; vrs.len()];
             check(
                 "fmi2GetBoolean",
-                api::get_boolean::<M>(
-                    c,
-                    pointer(&vrs, b.u8() == 0),
-                    vrs.len(),
-                    pointer_mut(&mut out, null),
-                ),
+                get(api::get_boolean::<M>, c, b, &vrs, &mut out, null),
             );
         }
         12 => {
@@ -783,12 +809,7 @@ unsafe fn call<M: Model>(b: &mut Bytes, vars: &Variables, w: &mut World) {
             let mut out = vec![std::ptr::null(); vrs.len()];
             if check(
                 "fmi2GetString",
-                api::get_string::<M>(
-                    c,
-                    pointer(&vrs, b.u8() == 0),
-                    vrs.len(),
-                    pointer_mut(&mut out, null),
-                ),
+                get(api::get_string::<M>, c, b, &vrs, &mut out, null),
             ) == fmi2OK
             {
                 for s in out {
@@ -807,12 +828,7 @@ unsafe fn call<M: Model>(b: &mut Bytes, vars: &Variables, w: &mut World) {
                 .collect();
             check(
                 "fmi2SetReal",
-                api::set_real::<M>(
-                    c,
-                    pointer(&vrs, b.u8() == 0),
-                    vrs.len(),
-                    pointer(&values, null),
-                ),
+                set(api::set_real::<M>, c, b, &vrs, &values, null),
             );
         }
         14 => {
@@ -826,12 +842,7 @@ unsafe fn call<M: Model>(b: &mut Bytes, vars: &Variables, w: &mut World) {
                 .collect();
             check(
                 "fmi2SetInteger",
-                api::set_integer::<M>(
-                    c,
-                    pointer(&vrs, b.u8() == 0),
-                    vrs.len(),
-                    pointer(&values, null),
-                ),
+                set(api::set_integer::<M>, c, b, &vrs, &values, null),
             );
         }
         15 => {
@@ -848,12 +859,7 @@ unsafe fn call<M: Model>(b: &mut Bytes, vars: &Variables, w: &mut World) {
                 .collect();
             check(
                 "fmi2SetBoolean",
-                api::set_boolean::<M>(
-                    c,
-                    pointer(&vrs, b.u8() == 0),
-                    vrs.len(),
-                    pointer(&values, null),
-                ),
+                set(api::set_boolean::<M>, c, b, &vrs, &values, null),
             );
         }
         16 => {
@@ -874,12 +880,7 @@ unsafe fn call<M: Model>(b: &mut Bytes, vars: &Variables, w: &mut World) {
                 .collect();
             check(
                 "fmi2SetString",
-                api::set_string::<M>(
-                    c,
-                    pointer(&vrs, b.u8() == 0),
-                    vrs.len(),
-                    pointer(&pointers, null),
-                ),
+                set(api::set_string::<M>, c, b, &vrs, &pointers, null),
             );
         }
         17 => {
