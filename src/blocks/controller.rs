@@ -32,7 +32,7 @@
 use serde::{de::DeserializeOwned, Serialize};
 
 use crate::blocks::plant::StateSpaceMap;
-use crate::fmi::{Group, Log, Model, ModelInfo, Resources, Slot, Values, Variable};
+use crate::fmi::{Direction, Group, Log, Model, ModelInfo, Resources, Slot, Values};
 use crate::math::state_space::StateSpace;
 
 /// A control law as an FMU sees it, implemented by the law's state (its memory between
@@ -127,8 +127,7 @@ pub struct ModelExchange<C: Controller> {
     write: fn(&C, &C::Gains, &mut Values) -> Result<(), String>,
     write_states: fn(&C, &mut Values),
     #[allow(clippy::type_complexity)]
-    directional:
-        fn(&C, &C::Gains, &Values, &[u32], &[u32], &[f64], &mut [f64]) -> Result<(), String>,
+    directional: fn(&C, &C::Gains, &Values, Direction, &mut [f64]) -> Result<(), String>,
 }
 
 impl<C: Controller> ModelExchange<C> {
@@ -151,31 +150,25 @@ impl<C: Controller> ModelExchange<C> {
                 Ok(())
             },
             write_states: |c, values| map::<C, NX, NU, NY>().write_states(&c.states(), values),
-            directional: |c, g, values, unknowns, knowns, seed, out| {
+            directional: |c, g, values, direction, out| {
                 let law = c.law(g, &C::INPUTS.read(values))?;
                 let map = map::<C, NX, NU, NY>();
-                map.directional(&law, &c.states(), values, unknowns, knowns, seed, out)
+                map.directional(&law, &c.states(), values, direction, out)
             },
         }
     }
 }
 
-/// The description of controller `C`'s FMU with Model Exchange beside Co-Simulation:
-/// `identifier`, what it is, its `variables` and its default experiment; its directional
+/// The description of controller `C`'s FMU: `info` (identifier, what it is, its variables,
+/// its default experiment) with Model Exchange beside Co-Simulation, its directional
 /// derivatives exact and its ModelStructure its [`Continuous::STRUCTURE`].
 pub const fn controller_info<C, const NX: usize, const NU: usize, const NY: usize>(
-    identifier: &'static str,
-    description: &'static str,
-    variables: &'static [Variable],
-    experiment: (f64, f64, f64),
+    info: ModelInfo,
 ) -> ModelInfo
 where
     C: Continuous<NX, NU, NY>,
 {
-    ModelInfo::new(identifier, description, variables, experiment)
-        .with_model_exchange()
-        .with_directional_derivative()
-        .with_dependencies(|| map::<C, NX, NU, NY>().dependencies(&(C::STRUCTURE)()))
+    info.with_state_space(|| map::<C, NX, NU, NY>().dependencies(&(C::STRUCTURE)()))
 }
 
 /// Where law `C`'s FMU variables sit in its continuous part's vectors, built at the first
@@ -198,18 +191,8 @@ where
     })
 }
 
-/// The names of `variables` (a group's, [`crate::fmi::declare::Group::VARIABLES`]), `N` of
-/// them: a law's states, inputs or outputs for its [`StateSpace`].
-pub const fn names_of<const N: usize>(variables: &[Variable]) -> [&'static str; N] {
-    assert!(variables.len() == N, "not N variables");
-    let mut names = [""; N];
-    let mut i = 0;
-    while i < N {
-        names[i] = variables[i].name;
-        i += 1;
-    }
-    names
-}
+/// The names of a group's variables, for a law's [`StateSpace`] names.
+pub use crate::fmi::declare::names_of;
 
 /// Law `C`'s [`Controller::MODEL_EXCHANGE`] as a `'static` reference.
 fn const_me<C: Controller>() -> Option<&'static ModelExchange<C>> {
@@ -375,21 +358,11 @@ impl<C: Controller> Model for ControllerFmu<C> {
         &self,
         _time: f64,
         values: &Values,
-        unknowns: &[u32],
-        knowns: &[u32],
-        seed: &[f64],
+        direction: Direction,
         out: &mut [f64],
     ) -> Result<(), String> {
         let me = self.model_exchange()?;
-        (me.directional)(
-            &self.state,
-            self.initialized()?,
-            values,
-            unknowns,
-            knowns,
-            seed,
-            out,
-        )
+        (me.directional)(&self.state, self.initialized()?, values, direction, out)
     }
 }
 

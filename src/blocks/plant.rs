@@ -25,7 +25,7 @@ use nalgebra::SVector;
 pub use map::StateSpaceMap;
 
 use crate::fmi::declare::{Group, Slot};
-use crate::fmi::{Log, Model, ModelInfo, Values, Variable};
+use crate::fmi::{Direction, Log, Model, ModelInfo, Values};
 use crate::math::rigid_body::BODY_STATES;
 use crate::math::rk4::{rk4_step, substeps};
 use crate::math::state_space::StateSpace;
@@ -97,23 +97,16 @@ pub trait Plant<const NX: usize, const NU: usize, const NY: usize>:
     }
 }
 
-/// The description of plant `P`'s FMU: `identifier`, what it is, its `variables` in
-/// value-reference order and its default experiment (start, stop, communication step); it
-/// implements Model Exchange and directional derivatives, and its ModelStructure is the
-/// plant's [`Plant::STRUCTURE`] through its map.
+/// The description of plant `P`'s FMU: `info` (identifier, what it is, its variables in
+/// value-reference order, its default experiment) with Model Exchange and exact directional
+/// derivatives, its ModelStructure the plant's [`Plant::STRUCTURE`] through its map.
 pub const fn plant_info<P, const NX: usize, const NU: usize, const NY: usize>(
-    identifier: &'static str,
-    description: &'static str,
-    variables: &'static [Variable],
-    experiment: (f64, f64, f64),
+    info: ModelInfo,
 ) -> ModelInfo
 where
     P: Plant<NX, NU, NY>,
 {
-    ModelInfo::new(identifier, description, variables, experiment)
-        .with_model_exchange()
-        .with_directional_derivative()
-        .with_dependencies(dependencies::<P, NX, NU, NY>)
+    info.with_state_space(dependencies::<P, NX, NU, NY>)
 }
 
 /// The dependencies of plant `P`'s outputs and derivatives, by value reference.
@@ -364,14 +357,12 @@ impl<P: Plant<NX, NU, NY>, const NX: usize, const NU: usize, const NY: usize> Mo
         &self,
         _time: f64,
         values: &Values,
-        unknowns: &[u32],
-        knowns: &[u32],
-        seed: &[f64],
+        direction: Direction,
         out: &mut [f64],
     ) -> Result<(), String> {
         self.check_state(values)?;
         let map = self.map;
-        map.directional(&self.plant, &self.x, values, unknowns, knowns, seed, out)
+        map.directional(&self.plant, &self.x, values, direction, out)
     }
 }
 

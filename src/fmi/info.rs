@@ -87,6 +87,15 @@ impl ModelInfo {
         self
     }
 
+    /// A model written as one state-space function: Model Exchange beside Co-Simulation, its
+    /// directional derivatives exact (the function's dual evaluation) and its ModelStructure
+    /// what `dependencies` gives (see [`ModelInfo::with_dependencies`]).
+    pub const fn with_state_space(self, dependencies: fn() -> Vec<(usize, Vec<usize>)>) -> Self {
+        self.with_model_exchange()
+            .with_directional_derivative()
+            .with_dependencies(dependencies)
+    }
+
     /// The continuous states, in the order of the state vector: (value reference of the
     /// state, value reference of its derivative `der(state)`), in the order of the `der(...)`
     /// variables. Empty for a Co-Simulation-only model.

@@ -6,7 +6,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::log::Log;
-use super::model::Model;
+use super::model::{Direction, Model};
 use super::resources::Resources;
 use super::values::{check_set, check_value, SetPhase, Value, Values};
 use super::variable::{Causality, Start, Variable};
@@ -342,8 +342,13 @@ impl<M: Model> Instance<M> {
         out: &mut [f64],
     ) -> Result<(), String> {
         let s = &self.state;
+        let direction = Direction {
+            unknowns,
+            knowns,
+            seed,
+        };
         s.model
-            .directional_derivative(s.time, &s.values, unknowns, knowns, seed, out)
+            .directional_derivative(s.time, &s.values, direction, out)
     }
 
     // FMU states.

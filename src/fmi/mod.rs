@@ -24,7 +24,7 @@ pub use declare::{Group, Slot};
 pub use info::{Dependencies, ModelInfo};
 pub use instance::Instance;
 pub use log::Log;
-pub use model::Model;
+pub use model::{Direction, Model};
 pub use platform::{Platform, PLATFORMS};
 pub use resources::Resources;
 pub use units::{unit, Unit, UNITS};

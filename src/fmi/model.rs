@@ -118,12 +118,19 @@ pub trait Model: Clone + Send + Sized + 'static {
         &self,
         time: f64,
         values: &Values,
-        unknowns: &[u32],
-        knowns: &[u32],
-        seed: &[f64],
+        direction: Direction,
         out: &mut [f64],
     ) -> Result<(), String> {
-        let _ = (time, values, unknowns, knowns, seed, out);
+        let _ = (time, values, direction, out);
         Err("not provided by this FMU (providesDirectionalDerivative = false)".into())
     }
+}
+
+/// A directional derivative asked for: `Σ_j ∂unknowns[i]/∂knowns[j] · seed[j]` for each
+/// unknown `i`, by value reference (the seed one per known).
+#[derive(Clone, Copy, Debug)]
+pub struct Direction<'a> {
+    pub unknowns: &'a [u32],
+    pub knowns: &'a [u32],
+    pub seed: &'a [f64],
 }

@@ -87,30 +87,29 @@ impl Real for f64 {
     }
 }
 
-/// One direction: a directional derivative per evaluation.
-impl Real for Dual64 {
-    const DUAL: bool = true;
-    #[inline]
-    fn re(self) -> f64 {
-        self.re
-    }
-    #[inline]
-    fn powf_const(self, n: f64) -> Self {
-        DualNum::powf(&self, n)
-    }
+/// The dual numbers: a real part and its derivatives, which follow it through every branch.
+macro_rules! real_for_dual {
+    ($(#[$doc:meta] impl$(<const $n:ident: usize>)? for $dual:ty;)*) => {$(
+        #[$doc]
+        impl$(<const $n: usize>)? Real for $dual {
+            const DUAL: bool = true;
+            #[inline]
+            fn re(self) -> f64 {
+                self.re
+            }
+            #[inline]
+            fn powf_const(self, n: f64) -> Self {
+                DualNum::powf(&self, n)
+            }
+        }
+    )*};
 }
 
-/// `N` directions at once: `N` columns of a Jacobian per evaluation.
-impl<const N: usize> Real for DualSVec64<N> {
-    const DUAL: bool = true;
-    #[inline]
-    fn re(self) -> f64 {
-        self.re
-    }
-    #[inline]
-    fn powf_const(self, n: f64) -> Self {
-        DualNum::powf(&self, n)
-    }
+real_for_dual! {
+    /// One direction: a directional derivative per evaluation.
+    impl for Dual64;
+    /// `N` directions at once: `N` columns of a Jacobian per evaluation.
+    impl<const N: usize> for DualSVec64<N>;
 }
 
 #[cfg(test)]

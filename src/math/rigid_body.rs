@@ -408,6 +408,19 @@ pub fn body_state_rates<T: Real>(
 }
 
 #[cfg(test)]
+impl RigidBody {
+    /// A body off every axis, for tests: 100 m up, moving, banked, pitched and yawed, tumbling.
+    pub(crate) fn tumbling() -> RigidBody {
+        RigidBody {
+            pos_ned: Vector3::new(10.0, -5.0, -100.0),
+            vel_body: Vector3::new(3.0, 1.0, -2.0),
+            attitude: crate::math::attitude::Euler::new(0.3, -0.4, 2.0).to_quaternion(),
+            omega: Vector3::new(0.3, 2.0, 0.1),
+        }
+    }
+}
+
+#[cfg(test)]
 mod tests {
     use super::*;
     use crate::math::rk4::rk4_step;
@@ -457,15 +470,6 @@ mod tests {
         assert_eq!(sum.moment, Vector3::new(2.0, 0.2, 0.0));
     }
 
-    fn tumbling() -> RigidBody {
-        RigidBody {
-            pos_ned: Vector3::new(10.0, -5.0, -100.0),
-            vel_body: Vector3::new(3.0, 1.0, -2.0),
-            attitude: Euler::new(0.3, -0.4, 2.0).to_quaternion(),
-            omega: Vector3::new(0.3, 2.0, 0.1),
-        }
-    }
-
     #[test]
     fn in_free_fall_the_body_falls_at_g_and_tumbles_keeping_its_angular_momentum() {
         let (jx, jy, jz, jxz) = (2.0, 3.0, 4.0, 0.3);
@@ -475,7 +479,7 @@ mod tests {
         };
         let j = tensor(jx, jy, jz, jxz);
         let g = 9.80665;
-        let start = tumbling();
+        let start = RigidBody::tumbling();
         let momentum = |x: &RigidBody| x.attitude * (j * x.omega);
         let energy = |x: &RigidBody| 0.5 * x.omega.dot(&(j * x.omega));
         // RK4 over the state vector, its quaternion back on the unit sphere after each step

@@ -8,7 +8,7 @@
 use std::any::TypeId;
 use std::sync::{Mutex, PoisonError};
 
-use crate::fmi::{ModelInfo, Values};
+use crate::fmi::{Direction, ModelInfo, Values};
 use crate::math::state_space::StateSpace;
 
 /// Where a value reference sits in a plant's (states, inputs) and (derivatives, outputs).
@@ -152,28 +152,25 @@ impl StateSpaceMap {
     /// `out[i] = Σ_j ∂unknowns[i]/∂knowns[j] · seed[j]`; `Err` names a reference that is not
     /// a known. An unknown that is not one of the plant's (a discrete output, fixed after
     /// initialization) has 0.
-    #[allow(clippy::too_many_arguments)]
     pub fn directional<P, const NX: usize, const NU: usize, const NY: usize>(
         &self,
         plant: &P,
         x: &[f64; NX],
         values: &Values,
-        unknowns: &[u32],
-        knowns: &[u32],
-        seed: &[f64],
+        direction: Direction,
         out: &mut [f64],
     ) -> Result<(), String>
     where
         P: StateSpace<NX, NU, NY>,
     {
-        let dz = self.direction(knowns, seed)?;
+        let dz = self.direction(direction.knowns, direction.seed)?;
         let (dx, du) = (
             std::array::from_fn(|i| dz[i]),
             std::array::from_fn(|j| dz[NX + j]),
         );
         let (dd, dy) = plant.directional(x, &self.inputs(values), &dx, &du);
         let along: Vec<f64> = dd.iter().chain(&dy).copied().collect();
-        self.pick(unknowns, &along, out);
+        self.pick(direction.unknowns, &along, out);
         Ok(())
     }
 

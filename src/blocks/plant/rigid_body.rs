@@ -272,18 +272,9 @@ mod tests {
         NORM_RESTORING_RATE,
     };
 
-    fn body() -> RigidBody {
-        RigidBody {
-            pos_ned: Vector3::new(10.0, -5.0, -100.0),
-            vel_body: Vector3::new(3.0, 1.0, -2.0),
-            attitude: Euler::new(0.3, -0.4, 2.0).to_quaternion(),
-            omega: Vector3::new(0.3, 2.0, 0.1),
-        }
-    }
-
     #[test]
     fn the_state_vector_maps_back_to_the_body_with_h_positive_up() {
-        let b = body();
+        let b = RigidBody::tumbling();
         let x = body_states(&b, b.attitude.quaternion());
         assert_eq!(x[2], 100.0);
         assert!(check_attitude(&x).is_ok());
@@ -297,7 +288,7 @@ mod tests {
 
     #[test]
     fn a_saved_body_loads_as_it_was_and_a_bad_one_is_refused() {
-        let b = body();
+        let b = RigidBody::tumbling();
         let mut x = body_states(&b, &(b.attitude.quaternion() * 1.01));
         let saved = save_body(&x);
         assert_eq!(&saved[..3], b.pos_ned.as_slice());
@@ -314,7 +305,7 @@ mod tests {
 
     #[test]
     fn on_the_unit_sphere_the_quaternion_rate_is_the_kinematics_alone() {
-        let b = body();
+        let b = RigidBody::tumbling();
         let rates = RigidBodyRates {
             pos_ned: Vector3::zeros(),
             vel_body: Vector3::zeros(),
@@ -344,7 +335,7 @@ mod tests {
 
     #[test]
     fn the_outputs_are_the_body_seen_in_the_wind() {
-        let x = body();
+        let x = RigidBody::tumbling();
         let wind = Vector3::new(-3.0, 1.0, 0.0);
         let v_air = x.air_velocity(&wind);
         let force = Vector3::new(0.1, 0.2, -9.8);

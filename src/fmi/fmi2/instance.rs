@@ -55,6 +55,7 @@ impl Interface {
 /// [`Instance::expect_interface`]).
 pub mod allowed {
     use super::Mode::{self, *};
+    /// Every mode of an instance not yet freed, Instantiated first.
     pub const ALIVE: &[Mode] = &[
         Instantiated,
         InitializationMode,
@@ -67,14 +68,8 @@ pub mod allowed {
     pub const SETUP: &[Mode] = &[Instantiated];
     pub const EXIT_INITIALIZATION: &[Mode] = &[InitializationMode];
     pub const TERMINATE: &[Mode] = &[StepComplete, EventMode, ContinuousTimeMode];
-    pub const GET: &[Mode] = &[
-        InitializationMode,
-        StepComplete,
-        EventMode,
-        ContinuousTimeMode,
-        Terminated,
-        Error,
-    ];
+    /// Every mode of a live instance but Instantiated (where no value is computed yet).
+    pub const GET: &[Mode] = ALIVE.split_at(1).1;
     /// fmi2SetReal; fmi2SetInteger, fmi2SetBoolean and fmi2SetString not in
     /// Continuous-Time Mode, where only continuous inputs are set.
     pub const SET: &[Mode] = &[

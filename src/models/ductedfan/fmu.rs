@@ -51,12 +51,12 @@ model_variables! {
     }
 }
 
-pub static INFO: ModelInfo = plant_info::<Plant, NX, NU, NY>(
+pub static INFO: ModelInfo = plant_info::<Plant, NX, NU, NY>(ModelInfo::new(
     "DuctedFan",
     "Ducted-fan VTOL plant of Yoshitani et al. (propeller at the top, fixed anti-torque vanes, four control vanes): vane lift and drag, body drag ~ V^1.3, momentum drag, rotor gyroscopics, motor and servo dynamics, ground contact, hover trim at initialization",
     Variables::ALL,
     (0.0, 15.0, 0.01),
-);
+));
 
 /// The ducted-fan FMU.
 pub type DuctedFan = PlantFmu<Plant, NX, NU, NY>;

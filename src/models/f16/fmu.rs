@@ -57,12 +57,12 @@ model_variables! {
     }
 }
 
-pub static INFO: ModelInfo = plant_info::<Aircraft, NX, NU, NY>(
+pub static INFO: ModelInfo = plant_info::<Aircraft, NX, NU, NY>(ModelInfo::new(
     "F16",
     "Stevens & Lewis F-16 6-DOF nonlinear plant (NASA TP-1538 data) with servos, engine power lag, standard atmosphere, wind input and trim at initialization",
     Variables::ALL,
     (0.0, 60.0, 0.01),
-);
+));
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
 /// The angles of attack the aerodynamic tables cover, deg (docs/data.md).

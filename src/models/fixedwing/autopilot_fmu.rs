@@ -28,12 +28,12 @@ const NX: usize = 3;
 const NU: usize = 12;
 const NY: usize = 6;
 
-pub static INFO: ModelInfo = controller_info::<State, NX, NU, NY>(
+pub static INFO: ModelInfo = controller_info::<State, NX, NU, NY>(ModelInfo::new(
     "FixedWingAutopilot",
     "Fixed-wing attitude and velocity autopilot (PID): load factor with pitch damper, bank through a roll-rate loop, sideslip to zero with a washed-out yaw damper, airspeed PI with trim feed-forward",
     Variables::ALL,
     (0.0, 60.0, 0.01),
-);
+));
 
 /// FixedWingAutopilot.fmu's model: the autopilot's law, as the controller FMU runs it.
 pub type FixedWingAutopilot = ControllerFmu<State>;

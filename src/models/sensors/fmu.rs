@@ -145,12 +145,12 @@ model_variables! {
     }
 }
 
-pub static INFO: ModelInfo = controller_info::<State, CHANNELS, CHANNELS, CHANNELS>(
+pub static INFO: ModelInfo = controller_info::<State, CHANNELS, CHANNELS, CHANNELS>(ModelInfo::new(
     "Sensors",
     "Sensor dynamics for the signals flight controllers use: first-order lag, sample-and-hold, bias and seeded white noise per channel",
     Variables::ALL,
     (0.0, 60.0, 0.01),
-);
+));
 
 /// A sample instant this little (in sample periods) after a communication point counts as
 /// reached at it, so that rounding in `t0 + k·h` does not move a sample by a whole step.

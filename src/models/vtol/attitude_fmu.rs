@@ -201,12 +201,12 @@ const NX: usize = 5;
 const NU: usize = 18;
 const NY: usize = 12;
 
-pub static INFO: ModelInfo = controller_info::<State, NX, NU, NY>(
+pub static INFO: ModelInfo = controller_info::<State, NX, NU, NY>(ModelInfo::new(
     "VtolAttitude",
     "Ducted-fan VTOL attitude and altitude controller (PID): angle errors through body-rate loops to elevator, aileron and rudder equivalents, mixed into four vane commands (eqs. 23-24, pitch and roll first); altitude through climb rate to the rotor speed around hover",
     Variables::ALL,
     (0.0, 15.0, 0.01),
-);
+));
 
 /// The law's gains: the parameters by axis (roll and pitch share their rate limit).
 fn gains(p: &Parameters) -> Gains {
