@@ -49,11 +49,8 @@ pub trait Controller: Clone + Default + Send + Serialize + DeserializeOwned + 's
     /// The FMU's outputs, written at every step.
     type Outputs: Group;
 
-    /// The model's description (identifier, variables, default experiment) and where the
-    /// inputs and the outputs sit among its variables.
-    const INFO: &'static ModelInfo;
-    const INPUTS: Slot<Self::Inputs>;
-    const OUTPUTS: Slot<Self::Outputs>;
+    /// The model's description and where the inputs and the outputs sit among its variables.
+    const PORTS: Ports<Self::Inputs, Self::Outputs>;
 
     /// The gains from the parameters in `values` (and the FMU's `resources`), checked; `log`
     /// takes what is worth telling (where a scenario came from). Called at initialization
@@ -92,6 +89,24 @@ pub trait Controller: Clone + Default + Send + Serialize + DeserializeOwned + 's
     /// Model Exchange, for a law that implements [`Continuous`]: `Some(ModelExchange::of())`;
     /// `None` (the default): Co-Simulation only.
     const MODEL_EXCHANGE: Option<ModelExchange<Self>> = None;
+}
+
+/// Where a law plugs into its FMU: the model's description (identifier, variables, default
+/// experiment) and the slots of the law's inputs and outputs among its variables.
+pub struct Ports<I, O> {
+    pub info: &'static ModelInfo,
+    pub inputs: Slot<I>,
+    pub outputs: Slot<O>,
+}
+
+impl<I, O> Ports<I, O> {
+    pub const fn new(info: &'static ModelInfo, inputs: Slot<I>, outputs: Slot<O>) -> Self {
+        Ports {
+            info,
+            inputs,
+            outputs,
+        }
+    }
 }
 
 /// The continuous part of a law (Model Exchange) of `NX` states, `NU` inputs and `NY`
@@ -140,18 +155,18 @@ impl<C: Controller> ModelExchange<C> {
             states: |c, x| x.copy_from_slice(&c.states()),
             set_states: |c, x| c.set_states(x.try_into().expect("the layer checked the length")),
             derivatives: |c, g, values, dx| {
-                let law = c.law(g, &C::INPUTS.read(values))?;
+                let law = c.law(g, &C::PORTS.inputs.read(values))?;
                 dx.copy_from_slice(&map::<C, NX, NU, NY>().derivatives(&law, &c.states(), values));
                 Ok(())
             },
             write: |c, g, values| {
-                let law = c.law(g, &C::INPUTS.read(values))?;
+                let law = c.law(g, &C::PORTS.inputs.read(values))?;
                 map::<C, NX, NU, NY>().write_outputs(&law, &c.states(), values);
                 Ok(())
             },
             write_states: |c, values| map::<C, NX, NU, NY>().write_states(&c.states(), values),
             directional: |c, g, values, direction, out| {
-                let law = c.law(g, &C::INPUTS.read(values))?;
+                let law = c.law(g, &C::PORTS.inputs.read(values))?;
                 let map = map::<C, NX, NU, NY>();
                 map.directional(&law, &c.states(), values, direction, out)
             },
@@ -183,7 +198,7 @@ where
 {
     StateSpaceMap::shared::<C>(|| {
         StateSpaceMap::new(
-            C::INFO,
+            C::PORTS.info,
             &<C::Law<'static> as StateSpace<NX, NU, NY>>::STATES,
             &<C::Law<'static> as StateSpace<NX, NU, NY>>::INPUTS,
             &<C::Law<'static> as StateSpace<NX, NU, NY>>::OUTPUTS,
@@ -233,7 +248,11 @@ impl<C: Controller> Clone for ControllerFmu<C> {
 impl<C: Controller> std::fmt::Debug for ControllerFmu<C> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let initialized = self.gains.is_some();
-        write!(f, "{} (initialized: {initialized})", C::INFO.identifier)
+        write!(
+            f,
+            "{} (initialized: {initialized})",
+            C::PORTS.info.identifier
+        )
     }
 }
 
@@ -250,7 +269,8 @@ impl<C: Controller> ControllerFmu<C> {
 
     /// The gains, or `Err` before initialization.
     fn initialized(&self) -> Result<&C::Gains, String> {
-        (self.gains.as_ref()).ok_or_else(|| format!("{} was not initialized", C::INFO.identifier))
+        (self.gains.as_ref())
+            .ok_or_else(|| format!("{} was not initialized", C::PORTS.info.identifier))
     }
 
     /// The law's Model Exchange, or `Err` for a law of Co-Simulation only.
@@ -268,10 +288,10 @@ impl<C: Controller> ControllerFmu<C> {
         let gains = self
             .gains
             .as_ref()
-            .ok_or_else(|| format!("{} was not initialized", C::INFO.identifier))?;
+            .ok_or_else(|| format!("{} was not initialized", C::PORTS.info.identifier))?;
         let mut state = self.state.clone();
-        let outputs = law(&mut state, gains, &C::INPUTS.read(values))?;
-        C::OUTPUTS.write_finite(values, &outputs)?;
+        let outputs = law(&mut state, gains, &C::PORTS.inputs.read(values))?;
+        C::PORTS.outputs.write_finite(values, &outputs)?;
         if let Some(me) = const_me::<C>() {
             (me.write_states)(&state, values);
         }
@@ -284,7 +304,7 @@ impl<C: Controller> Model for ControllerFmu<C> {
     type Saved = C;
 
     fn info() -> &'static ModelInfo {
-        C::INFO
+        C::PORTS.info
     }
 
     fn new() -> Self {
@@ -302,7 +322,7 @@ impl<C: Controller> Model for ControllerFmu<C> {
     fn initialize(&mut self, time: f64, values: &mut Values, log: &Log) -> Result<(), String> {
         let gains = C::gains(values, &self.resources, log)?;
         let mut started = ControllerFmu::<C> {
-            state: C::start(&gains, &C::INPUTS.read(values), time),
+            state: C::start(&gains, &C::PORTS.inputs.read(values), time),
             gains: Some(gains),
             resources: self.resources.clone(),
         };
@@ -412,9 +432,8 @@ mod tests {
         type Gains = TestGains;
         type Inputs = TestInputs;
         type Outputs = TestOutputs;
-        const INFO: &'static ModelInfo = &INFO;
-        const INPUTS: Slot<TestInputs> = VARIABLES.inputs;
-        const OUTPUTS: Slot<TestOutputs> = VARIABLES.outputs;
+        const PORTS: Ports<TestInputs, TestOutputs> =
+            Ports::new(&INFO, VARIABLES.inputs, VARIABLES.outputs);
 
         fn gains(values: &Values, _: &Resources, _: &Log) -> Result<TestGains, String> {
             Ok(VARIABLES.gains.read(values))
@@ -501,9 +520,9 @@ pub(crate) mod checks {
     /// The law `C` at the parameters' start values and the inputs `inputs` (names and
     /// values, the others at their start) after initialization.
     fn initialized<C: Controller>(inputs: &[(&str, f64)]) -> (ControllerFmu<C>, Values) {
-        let mut values = Values::start(C::INFO.variables);
+        let mut values = Values::start(C::PORTS.info.variables);
         for &(name, v) in inputs {
-            values.set_real(C::INFO.variable(name).expect("an input").0 as u32, v);
+            values.set_real(C::PORTS.info.variable(name).expect("an input").0 as u32, v);
         }
         let mut model = ControllerFmu::<C>::with_resources(&Resources::none());
         model.initialize(0.0, &mut values, &Log::silent()).unwrap();
@@ -524,7 +543,7 @@ pub(crate) mod checks {
     ) -> f64 {
         let set = |values: &mut Values| {
             for &(name, v) in then {
-                values.set_real(C::INFO.variable(name).expect("an input").0 as u32, v);
+                values.set_real(C::PORTS.info.variable(name).expect("an input").0 as u32, v);
             }
         };
         let (mut cs, mut cs_values) = initialized::<C>(inputs);
@@ -536,7 +555,7 @@ pub(crate) mod checks {
         }
         let (mut me, mut values) = initialized::<C>(inputs);
         set(&mut values);
-        let nx = C::INFO.continuous_states().len();
+        let nx = C::PORTS.info.continuous_states().len();
         let mut x = vec![0.0; nx];
         me.continuous_states(&mut x);
         let mut f = |x: &[f64]| {
@@ -559,14 +578,16 @@ pub(crate) mod checks {
         }
         me.set_continuous_states(&x, &values).unwrap();
         me.compute_outputs(seconds, &mut values).unwrap();
-        let compared = (C::INFO.variables.iter().enumerate())
-            .filter(|(vr, v)| v.causality == crate::fmi::Causality::Output || C::INFO.is_state(*vr))
+        let compared = (C::PORTS.info.variables.iter().enumerate())
+            .filter(|(vr, v)| {
+                v.causality == crate::fmi::Causality::Output || C::PORTS.info.is_state(*vr)
+            })
             .map(|(vr, _)| vr as u32);
         let (mut worst, mut at) = (0.0f64, 0);
         for vr in compared {
             let (a, b) = (values.real(vr), cs_values.real(vr));
             // a state modulo 2π: a wrapped angle's CS state is wrapped, its ME state continuous
-            let d = if C::INFO.is_state(vr as usize) {
+            let d = if C::PORTS.info.is_state(vr as usize) {
                 crate::math::attitude::wrap_pi(a - b).abs() / b.abs().max(1.0)
             } else {
                 (a - b).abs() / b.abs().max(1.0)
@@ -577,7 +598,7 @@ pub(crate) mod checks {
         }
         println!(
             "largest difference {worst:.1e} at {}",
-            C::INFO.variables[at as usize].name
+            C::PORTS.info.variables[at as usize].name
         );
         worst
     }
@@ -594,9 +615,9 @@ pub(crate) mod checks {
     where
         C: Continuous<NX, NU, NY>,
     {
-        let values = Values::start(C::INFO.variables);
+        let values = Values::start(C::PORTS.info.variables);
         let gains = C::gains(&values, &Resources::none(), &Log::silent()).unwrap();
-        let law = held.law(&gains, &C::INPUTS.read(&values)).unwrap();
+        let law = held.law(&gains, &C::PORTS.inputs.read(&values)).unwrap();
         assert_directional_is_the_jacobian_times_the_direction(&law, x, u);
         let step = |v: &f64| 1e-6 * v.abs().max(1.0);
         largest_difference(
@@ -615,9 +636,9 @@ pub(crate) mod checks {
     ) where
         C: Continuous<NX, NU, NY>,
     {
-        let values = Values::start(C::INFO.variables);
+        let values = Values::start(C::PORTS.info.variables);
         let gains = C::gains(&values, &Resources::none(), &Log::silent()).unwrap();
-        let law = held.law(&gains, &C::INPUTS.read(&values)).unwrap();
+        let law = held.law(&gains, &C::PORTS.inputs.read(&values)).unwrap();
         let declared = (C::STRUCTURE)();
         let found = law.sparsity(points);
         for (i, (d, f)) in declared.iter().zip(&found).enumerate() {

@@ -6,6 +6,7 @@
 use nalgebra::Vector3;
 
 use super::dynamics::{Airframe, Controls};
+pub use super::initialization::TrimOutputs;
 use super::initialization::{initial_state, trimmed_state};
 pub use super::params::Parameters;
 use super::params::{MAX_ALTITUDE, MIN_AIRSPEED};
@@ -21,23 +22,7 @@ use crate::fmi::declare::Slot;
 use crate::fmi::{Log, ModelInfo, Values};
 use crate::math::control::Servo;
 use crate::math::rigid_body::body_from_states;
-use crate::{model_variables, variables};
-
-variables! {
-    /// The trim's controls, fixed at initialization.
-    #[derive(Clone, Copy, Debug, PartialEq)]
-    pub struct TrimOutputs {
-        /// Trim throttle (with trim_mode 0: the throttle_cmd start value); may exceed 1 where the
-        /// trim needs more than full throttle
-        trim_throttle: f64 = discrete_output("1"),
-        /// Trim elevator (with trim_mode 0: the elevator_cmd start value)
-        trim_elevator: f64 = discrete_output("rad"),
-        /// Trim aileron (with trim_mode 0: the aileron_cmd start value)
-        trim_aileron: f64 = discrete_output("rad"),
-        /// Trim rudder (with trim_mode 0: the rudder_cmd start value)
-        trim_rudder: f64 = discrete_output("rad"),
-    }
-}
+use crate::model_variables;
 
 model_variables! {
     /// F16's variables, in value-reference order.

@@ -14,6 +14,23 @@ use crate::fmi::log::Severity;
 use crate::fmi::Log;
 use crate::math::attitude::Euler;
 use crate::math::rigid_body::{body_velocity, RigidBody};
+use crate::variables;
+
+variables! {
+    /// The trim's controls, fixed at initialization.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct TrimOutputs {
+        /// Trim throttle (with trim_mode 0: the throttle_cmd start value); may exceed 1 where the
+        /// trim needs more than full throttle
+        trim_throttle: f64 = discrete_output("1"),
+        /// Trim elevator (with trim_mode 0: the elevator_cmd start value)
+        trim_elevator: f64 = discrete_output("rad"),
+        /// Trim aileron (with trim_mode 0: the aileron_cmd start value)
+        trim_aileron: f64 = discrete_output("rad"),
+        /// Trim rudder (with trim_mode 0: the rudder_cmd start value)
+        trim_rudder: f64 = discrete_output("rad"),
+    }
+}
 
 const DEG: f64 = PI / 180.0;
 

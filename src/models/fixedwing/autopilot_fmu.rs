@@ -4,10 +4,10 @@
 
 use super::autopilot::{continuous, step, Derivatives, Gains, Inputs, Outputs, State, States};
 use crate::blocks::controller::{
-    controller_info, finite, names_of, Continuous, Controller, ControllerFmu, ModelExchange,
+    controller_info, finite, names_of, Continuous, Controller, ControllerFmu, ModelExchange, Ports,
 };
 use crate::fmi::declare::Group;
-use crate::fmi::{Log, ModelInfo, Resources, Slot, Values};
+use crate::fmi::{Log, ModelInfo, Resources, Values};
 use crate::math::real::Real;
 use crate::math::state_space::StateSpace;
 use crate::model_variables;
@@ -23,11 +23,6 @@ model_variables! {
     }
 }
 
-/// The continuous part's sizes: states, inputs, outputs.
-const NX: usize = 3;
-const NU: usize = 12;
-const NY: usize = 6;
-
 pub static INFO: ModelInfo = controller_info::<State, NX, NU, NY>(ModelInfo::new(
     "FixedWingAutopilot",
     "Fixed-wing attitude and velocity autopilot (PID): load factor with pitch damper, bank through a roll-rate loop, sideslip to zero with a washed-out yaw damper, airspeed PI with trim feed-forward",
@@ -42,9 +37,7 @@ impl Controller for State {
     type Gains = Gains;
     type Inputs = Inputs;
     type Outputs = Outputs;
-    const INFO: &'static ModelInfo = &INFO;
-    const INPUTS: Slot<Inputs> = VARIABLES.inputs;
-    const OUTPUTS: Slot<Outputs> = VARIABLES.outputs;
+    const PORTS: Ports<Inputs, Outputs> = Ports::new(&INFO, VARIABLES.inputs, VARIABLES.outputs);
 
     fn gains(values: &Values, _: &Resources, _: &Log) -> Result<Gains, String> {
         Ok(VARIABLES.gains.read(values))
@@ -68,6 +61,11 @@ impl Controller for State {
 
     const MODEL_EXCHANGE: Option<ModelExchange<State>> = Some(ModelExchange::of());
 }
+
+/// The continuous part's sizes: states, inputs, outputs.
+const NX: usize = 3;
+const NU: usize = 12;
+const NY: usize = 6;
 
 /// The autopilot's continuous part at its gains ([`continuous`]).
 pub struct Law<'a>(&'a Gains);

@@ -8,9 +8,9 @@ use serde::{Deserialize, Serialize};
 
 use super::guidance::{guide, Aircraft, Gains};
 use super::path::{Path, PAPER_PATH};
-use crate::blocks::controller::{finite, Controller, ControllerFmu};
+use crate::blocks::controller::{finite, Controller, ControllerFmu, Ports};
 use crate::blocks::scenario::Source;
-use crate::fmi::{Log, ModelInfo, Resources, Slot, Values};
+use crate::fmi::{Log, ModelInfo, Resources, Values};
 use crate::math::attitude::Euler;
 use crate::{model_variables, variables};
 
@@ -137,9 +137,7 @@ impl Controller for Progress {
     type Gains = (Path, Gains);
     type Inputs = Inputs;
     type Outputs = Outputs;
-    const INFO: &'static ModelInfo = &INFO;
-    const INPUTS: Slot<Inputs> = VARIABLES.inputs;
-    const OUTPUTS: Slot<Outputs> = VARIABLES.outputs;
+    const PORTS: Ports<Inputs, Outputs> = Ports::new(&INFO, VARIABLES.inputs, VARIABLES.outputs);
 
     /// The path from the text, the file, the FMU's scenario file or the paper's path.
     fn gains(values: &Values, resources: &Resources, log: &Log) -> Result<(Path, Gains), String> {

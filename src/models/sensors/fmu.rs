@@ -10,10 +10,10 @@ use serde::{Deserialize, Serialize};
 
 use super::lag;
 use crate::blocks::controller::{
-    controller_info, finite, names_of, Continuous, Controller, ControllerFmu, ModelExchange,
+    controller_info, finite, names_of, Continuous, Controller, ControllerFmu, ModelExchange, Ports,
 };
 use crate::fmi::declare::{self, Group};
-use crate::fmi::{Log, ModelInfo, Resources, Slot, Values, Variable};
+use crate::fmi::{Log, ModelInfo, Resources, Values, Variable};
 use crate::math::attitude::wrap_pi;
 use crate::math::random::NormalStream;
 use crate::math::real::Real;
@@ -243,9 +243,8 @@ impl Controller for State {
     type Gains = Config;
     type Inputs = TrueValues;
     type Outputs = Measured;
-    const INFO: &'static ModelInfo = &INFO;
-    const INPUTS: Slot<TrueValues> = VARIABLES.true_values;
-    const OUTPUTS: Slot<Measured> = VARIABLES.measured;
+    const PORTS: Ports<TrueValues, Measured> =
+        Ports::new(&INFO, VARIABLES.true_values, VARIABLES.measured);
 
     fn gains(values: &Values, _: &Resources, _: &Log) -> Result<Config, String> {
         Ok(Config::from(values))

@@ -8,9 +8,9 @@ use nalgebra::Vector2;
 
 use super::guidance::{length, step, Commands, Gains, Inputs, State};
 use super::mission::{Mission, PAPER_SCENARIO};
-use crate::blocks::controller::{finite, Controller, ControllerFmu};
+use crate::blocks::controller::{finite, Controller, ControllerFmu, Ports};
 use crate::blocks::scenario::Source;
-use crate::fmi::{Log, ModelInfo, Resources, Slot, Values};
+use crate::fmi::{Log, ModelInfo, Resources, Values};
 use crate::{model_variables, variables};
 
 variables! {
@@ -105,9 +105,7 @@ impl Controller for State {
     type Gains = (Mission, Gains);
     type Inputs = Inputs;
     type Outputs = Outputs;
-    const INFO: &'static ModelInfo = &INFO;
-    const INPUTS: Slot<Inputs> = VARIABLES.inputs;
-    const OUTPUTS: Slot<Outputs> = VARIABLES.outputs;
+    const PORTS: Ports<Inputs, Outputs> = Ports::new(&INFO, VARIABLES.inputs, VARIABLES.outputs);
 
     /// The mission from the text, the file, the FMU's scenario file or the paper's scenario.
     fn gains(values: &Values, resources: &Resources, log: &Log) -> Result<Self::Gains, String> {

@@ -7,6 +7,7 @@
 
 pub mod attitude;
 pub mod attitude_fmu;
+mod attitude_variables;
 pub mod guidance;
 pub mod guidance_fmu;
 pub mod mission;
