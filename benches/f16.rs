@@ -190,10 +190,8 @@ fn benches(c: &mut Criterion) {
                         assert_eq!(
                             fmi2::get_directional_derivative::<F16>(
                                 me,
-                                unknowns.as_ptr(),
-                                unknowns.len(),
-                                known,
-                                1,
+                                (unknowns.as_ptr(), unknowns.len()),
+                                (known, 1),
                                 &1.0,
                                 column.as_mut_ptr(),
                             ),

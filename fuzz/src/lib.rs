@@ -985,10 +985,8 @@ unsafe fn call<M: Model>(b: &mut Bytes, vars: &Variables, w: &mut World) {
                 "fmi2GetDirectionalDerivative",
                 fmi2::get_directional_derivative::<M>(
                     c,
-                    unknowns.as_ptr(),
-                    unknowns.len(),
-                    knowns.as_ptr(),
-                    knowns.len(),
+                    (unknowns.as_ptr(), unknowns.len()),
+                    (knowns.as_ptr(), knowns.len()),
                     dv_known.as_ptr(),
                     dv_unknown.as_mut_ptr(),
                 ),

@@ -582,12 +582,12 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     })
 }
 
+/// fmi2GetDirectionalDerivative, its two reference arrays each as (pointer, length): `dvKnown`
+/// has the length of `vKnown_ref`, `dvUnknown` that of `vUnknown_ref`.
 pub unsafe fn get_directional_derivative<M: Model>(
     c: fmi2Component,
-    unknowns: *const fmi2ValueReference,
-    n_unknowns: usize,
-    knowns: *const fmi2ValueReference,
-    n_knowns: usize,
+    (unknowns, n_unknowns): (*const fmi2ValueReference, usize),
+    (knowns, n_knowns): (*const fmi2ValueReference, usize),
     dv_known: *const fmi2Real,
     dv_unknown: *mut fmi2Real,
 ) -> fmi2Status {

@@ -216,7 +216,11 @@ macro_rules! export_fmu {
                 dv_unknown: *mut fmi2Real,
             ) -> fmi2Status {
                 fmi2::get_directional_derivative::<M>(
-                    c, unknowns, n_unknowns, knowns, n_knowns, dv_known, dv_unknown,
+                    c,
+                    (unknowns, n_unknowns),
+                    (knowns, n_knowns),
+                    dv_known,
+                    dv_unknown,
                 )
             }
             #[no_mangle]
