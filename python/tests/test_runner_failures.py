@@ -191,8 +191,8 @@ def test_an_fmu_that_is_not_fmi_2_co_simulation_is_named(tmp_path):
             out.writestr(item, data)
     ssp = system(tmp_path / "Old.ssp", {"Wind": "resources/Old.fmu"}, [], {"resources/Old.fmu": str(fmu)})
     err = refused(ssp, tmp_path)
-    assert "component Wind: Old.fmu is FMI 2.0 without Co-Simulation; the runner runs FMI 2.0 Co-Simulation FMUs" \
-        in err, err
+    assert "component Wind: Old.fmu is FMI 2.0 without Co-Simulation; the runner runs FMI 2.0 and 3.0 " \
+        "Co-Simulation FMUs" in err, err
 
 
 def test_connections_between_incompatible_types_or_units_are_named(controller_fmu, tmp_path):

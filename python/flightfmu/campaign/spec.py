@@ -342,6 +342,7 @@ def check_system(campaign: Campaign, directory: str):
     from fmpy import read_model_description
 
     from ..runner import RunError, read_ssd
+    from ..runner.component import base_type
 
     where = os.path.basename(campaign.path)
     try:
@@ -367,7 +368,7 @@ def check_system(campaign: Campaign, directory: str):
         if v.causality not in ("parameter", "input") or v.variability == "constant":
             raise CampaignError(f"{where}: {section}: {target} is a {v.variability} {v.causality}; only parameters "
                                 "and inputs can be set")
-        if kinds and v.type not in kinds:
+        if kinds and base_type(v) not in kinds:  # an FMI 3.0 Float64 is a Real, an Int32 an Integer
             raise CampaignError(f"{where}: {section}: {target} is of type {v.type}; this distribution gives "
                                 f"{' or '.join(kinds)} values")
 

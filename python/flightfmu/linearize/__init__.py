@@ -18,7 +18,7 @@ import numpy as np
 
 from . import modes as mode_names
 from . import states as state_change
-from .plant import LinearizeError, Plant
+from .plant import LinearizeError, Plant, base_type
 
 __all__ = ["LinearModel", "LinearizeError", "linearize"]
 
@@ -101,9 +101,9 @@ def linearize(path: str, settings: dict[str, str] | None = None, wind: bool = Fa
     plant = Plant(path, settings)
     try:
         md_vars = plant.variables
-        inputs = [n for n, v in md_vars.items() if v.causality == "input" and v.type == "Real"
+        inputs = [n for n, v in md_vars.items() if v.causality == "input" and base_type(v) == "Real"
                   and (wind or not n.startswith("wind_"))]
-        all_outputs = [n for n, v in md_vars.items() if v.causality == "output" and v.type == "Real"
+        all_outputs = [n for n, v in md_vars.items() if v.causality == "output" and base_type(v) == "Real"
                        and v.variability == "continuous"]
         unknown = [n for n in (outputs or []) if n not in all_outputs]
         if unknown:

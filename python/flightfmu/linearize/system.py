@@ -11,7 +11,7 @@ from their sources, in order, until they no longer change (the back edges of the
 their values from sources still in initialization mode).
 
 The components. A, B, C, D of each at that point, over its connected Real inputs and the Real
-outputs its connections read, from ``fmi2GetDirectionalDerivative`` where the FMU provides it,
+outputs its connections read, from ``fmi2GetDirectionalDerivative`` (FMI 3.0: ``fmi3...``) where the FMU provides it,
 else central differences (:mod:`.plant`; the output says which, per component). A plant (a
 component whose outputs include five or more of its own ``*_0`` parameters' names: F16,
 DuctedFan) is taken in those states by the exact change of variables of :mod:`.states`; a
@@ -53,7 +53,7 @@ from ..runner.ssd import read_ssd
 from . import modes as mode_names
 from . import model_state_names
 from . import states as state_change
-from .plant import LinearizeError, Plant, unpacked
+from .plant import LinearizeError, Plant, base_type, calls, unpacked
 
 # How many passes of setting the connected inputs at the operating point, and when they agree.
 PASSES = 50
@@ -197,16 +197,13 @@ class Held:
     no deviation (its loops open), and which is never stepped."""
 
     def __init__(self, path: str, instance: str):
-        from fmpy.fmi2 import FMU2Slave
-
         md, directory = unpacked(path)
         self.md, self.variables, self.n, self.messages, self.initialized = md, {v.name: v for v in md.modelVariables}, 0, [], False
         self.state_names = []
-        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=directory, modelIdentifier=md.coSimulation.modelIdentifier,
-                             instanceName=instance)
-        self.fmu.instantiate(loggingOn=False)
+        self.calls = calls(md, directory, instance, self.messages, cs=True)
+        self.fmu = self.calls.fmu
 
-    set = Plant.set
+    set, put, get = Plant.set, Plant.put, Plant.get
 
     def free(self):
         if self.fmu is not None:
@@ -241,27 +238,25 @@ def operating_point(ssp: str, overrides, work: str, at: float | None = None, hol
                                      f"--hold {comp.name}: its outputs held at the operating point, its loops open)")
             else:
                 instances[comp.name] = plant = Plant(sources[comp.name], instance=comp.name, initialize=False)
-            plant.fmu.setupExperiment(startTime=start)
+            plant.calls.setup(start)
             for v, value, _ in values[comp.name]:
                 if v.causality != "input":
                     plant.set(v.name, value)
         for comp in master.order:
             plant = instances[comp.name]
-            plant.fmu.enterInitializationMode()
+            plant.calls.enter_initialization()
             for v, value, _ in values[comp.name]:
                 if v.causality == "input":
                     plant.set(v.name, value)
         for comp in master.order:
             _set_inputs(master, instances, comp.name, discrete=True)
-            instances[comp.name].fmu.exitInitializationMode()
+            instances[comp.name].calls.exit_initialization()
         for comp in master.order:
             plant = instances[comp.name]
             if isinstance(plant, Held):
                 plant.initialized = True
                 continue
-            while plant.fmu.newDiscreteStates()[0]:
-                pass
-            plant.fmu.enterContinuousTimeMode()
+            plant.calls.enter_continuous_time()
             plant.initialized = True
         converged = False
         for _ in range(PASSES):
@@ -321,18 +316,15 @@ def _set_inputs(master: Master, instances: dict[str, Plant], name: str, discrete
     are held); the largest relative change."""
     plant = instances[name]
     changed = 0.0
-    setters = {"Real": plant.fmu.setReal, "Integer": plant.fmu.setInteger, "Boolean": plant.fmu.setBoolean}
-    getters = {"Real": "getReal", "Integer": "getInteger", "Boolean": "getBoolean"}
     for link in master.links[name]:
-        if link.kind not in setters or (link.kind != "Real" and not discrete):
+        if link.kind not in ("Real", "Integer", "Boolean") or (link.kind != "Real" and not discrete):
             continue
-        source = instances[link.source.name].fmu
-        x = getattr(source, getters[link.kind])([link.source_vr])[0]
+        x = instances[link.source.name].get(link.kind, link.source_vr)
         value = link.factor * x + link.offset if link.kind == "Real" else x
         if link.kind == "Real":
-            before = plant.fmu.getReal([link.target_vr])[0]
+            before = plant.get("Real", link.target_vr)
             changed = max(changed, abs(value - before) / max(1.0, abs(value)))
-        setters[link.kind]([link.target_vr], [value])
+        plant.put(link.kind, link.target_vr, value)
     return changed
 
 
@@ -344,7 +336,7 @@ def part_of(name: str, plant: Plant, inputs: list[str], outputs: list[str]) -> P
                     np.zeros((len(outputs), 0)), np.zeros((len(outputs), len(inputs))),
                     "none: held (--hold), its outputs fixed at the operating point, its loops open")
     md_vars = plant.variables
-    continuous = [n for n, v in md_vars.items() if v.causality == "output" and v.type == "Real"
+    continuous = [n for n, v in md_vars.items() if v.causality == "output" and base_type(v) == "Real"
                   and v.variability == "continuous"]
     A, B, C_all, D_all = plant.jacobians(inputs, continuous)
     rows = {n: i for i, n in enumerate(continuous)}
@@ -375,7 +367,7 @@ def part_of(name: str, plant: Plant, inputs: list[str], outputs: list[str]) -> P
 def wire(master: Master, instances: dict[str, Plant], h: float) -> Wiring:
     """Every component's linear model and the matrix M of the connections."""
     names = [c.name for c in master.order]
-    real_vr = {n: {v.valueReference: v.name for v in instances[n].variables.values() if v.type == "Real"}
+    real_vr = {n: {v.valueReference: v.name for v in instances[n].variables.values() if base_type(v) == "Real"}
                for n in names}
     inputs = {n: [] for n in names}
     outputs = {n: [] for n in names}

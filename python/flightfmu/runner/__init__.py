@@ -1,4 +1,5 @@
-"""Runs a system of FMI 2.0 Co-Simulation FMUs described by an SSP 1.0 file, with fmpy.
+"""Runs a system of FMI 2.0 and FMI 3.0 Co-Simulation FMUs (either, or a mix) described by an
+SSP 1.0 file, with fmpy.
 
 Command line::
 
@@ -29,15 +30,16 @@ optional ``ssc:LinearTransformation``), parameter bindings (inline ``ssv:Paramet
 ``.ssv`` files, with ``prefix``; on the components and on the system with ``Component.var``
 names) and the default experiment (``startTime``, ``stopTime``, and the step size of the
 ``com.opensimulationplatform`` annotation, as libcosim reads it). Not supported, and refused
-with a message: nested systems, parameter mappings, FMI 1.0/3.0 and Model Exchange-only FMUs.
+with a message: nested systems, parameter mappings, FMI 1.0 and Model Exchange-only FMUs, and
+FMI 3.0 variables other than Float64, Int32, Boolean and String (arrays, clocks, ...).
 
 The parts, one module each: :mod:`.ssd` reads the SSD, :mod:`.component` wraps one FMU
-instance, :mod:`.master` wires, orders and steps the components (its docstring states the
+instance (FMI 2.0 or 3.0 behind one interface), :mod:`.master` wires, orders and steps the components (its docstring states the
 master algorithm exactly), :mod:`.exchange` keeps the values exchanged in the steps in arrays
 and makes the FMI calls of the steps, :mod:`.recorder` keeps the results, :mod:`.progress` draws the
 progress bar, :mod:`.pacing` holds a run to the clock, :mod:`.simulation` runs an SSP with them, :mod:`.cli` is
 the command line; :mod:`.native` flies the same master loop in Rust (``engine="native"``: the same calls
-and bytes, docs/engine.md).
+and bytes, docs/engine.md; FMI 2.0 only).
 """
 
 from .cli import main

@@ -6,9 +6,10 @@ every variable the master reads, each component's in one block: its outputs and 
 of its connections (read after its step), then the recorded variables that are neither (read
 for each row). Each component's connected inputs of a type are gathered from that vector by
 index into a buffer of their own (``factor·x + offset`` applied where a connection transforms
-or converts), which ``fmi2Set<Type>`` takes as it is. The FMI calls go to the C functions of
-the library fmpy loaded, with ctypes arrays of value references and arguments made once
-(:meth:`Component.raw`), with the failures and warnings of :meth:`Component.call`; the values
+or converts), which ``fmi2Set<Type>`` (``fmi3SetFloat64``, ...) takes as it is. The FMI calls go
+to the C functions of the library fmpy loaded, with ctypes arrays of value references and
+arguments made once (:meth:`Component.transfer`, :meth:`Component.stepper`; an FMI 3.0
+Boolean, a byte, goes through the wrappers), with the failures and warnings of :meth:`Component.call`; the values
 are the same bits fmpy's list wrappers would pass. String variables, which no array holds, go through the wrappers.
 
 Setup and initialization use the component's typed get and set and the master's ``latest``;
@@ -28,8 +29,8 @@ from .component import Component
 # Each numeric base type: the numpy and ctypes types of its values.
 NUMERIC = {
     "Real": (np.float64, ctypes.c_double),
-    "Integer": (np.int32, ctypes.c_int),  # fmi2Integer
-    "Boolean": (np.int32, ctypes.c_int),  # fmi2Boolean
+    "Integer": (np.int32, ctypes.c_int),  # fmi2Integer, fmi3Int32
+    "Boolean": (np.int32, ctypes.c_int),  # fmi2Boolean (an fmi3Boolean is converted by the wrappers)
 }
 
 
@@ -93,10 +94,11 @@ class Exchange:
     # --- The calls, made once -------------------------------------------------------------
 
     def _reader(self, comp: Component, kind: str, vrs: list[int], start: int) -> Callable[[], None]:
-        """fmi2Get<kind> of `vrs` into the type's vector at `start`."""
-        values, function = self.values[kind], f"fmi2Get{kind}"
+        """Get<kind> of `vrs` into the type's vector at `start`."""
+        values = self.values[kind]
         block = values[start:start + len(vrs)] if kind in NUMERIC else None
-        raw = comp.raw(function, f"get{kind}") if kind in NUMERIC else None
+        raw = comp.transfer("Get", kind, vr_array(vrs), len(vrs), pointer(block, NUMERIC[kind][1])) \
+            if kind in NUMERIC else None
         if raw is None:
             def read():
                 got = comp.get_values(kind, vrs)
@@ -105,11 +107,11 @@ class Exchange:
                 else:
                     values[start:start + len(vrs)] = got
             return read
-        return _raw_call(comp, function, raw, vr_array(vrs), len(vrs), pointer(block, NUMERIC[kind][1]))
+        return _raw_call(comp, comp.typed_function("Get", kind), raw, block)
 
     def _setter(self, comp: Component, kind: str, links: list) -> Callable[[], None]:
-        """fmi2Set<kind> of `comp`'s connected inputs of that type to their sources' values."""
-        values, function = self.values[kind], f"fmi2Set{kind}"
+        """Set<kind> of `comp`'s connected inputs of that type to their sources' values."""
+        values = self.values[kind]
         vrs = [l.target_vr for l in links]
         sources = np.array([self.index[(l.source.name, kind, l.source_vr)] for l in links], dtype=np.intp)
         if kind not in NUMERIC:
@@ -130,13 +132,13 @@ class Exchange:
             if moved:
                 buffer[where] = values[moved_sources] * factors + offsets
 
-        raw = comp.raw(function, f"set{kind}")
+        raw = comp.transfer("Set", kind, vr_array(vrs), len(vrs), pointer(buffer, NUMERIC[kind][1]))
         if raw is None:
             def set_wrapped():
                 gather()
                 comp.set_values({kind: (vrs, buffer.tolist())})
             return set_wrapped
-        call = _raw_call(comp, function, raw, vr_array(vrs), len(vrs), pointer(buffer, NUMERIC[kind][1]))
+        call = _raw_call(comp, comp.typed_function("Set", kind), raw, buffer)
 
         def set_values():
             gather()
@@ -144,43 +146,20 @@ class Exchange:
         return set_values
 
     def _stepper(self, comp: Component) -> Callable[[float, float], None]:
-        raw = comp.raw("fmi2DoStep", "doStep")
-        if raw is None:
-            def do_step_wrapped(t: float, h: float):
-                comp.call("fmi2DoStep", lambda: comp.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h))
-            return do_step_wrapped
-        handle, true, double = ctypes.c_void_p(comp.fmu.component), ctypes.c_int(1), ctypes.c_double
-
-        def do_step(t: float, h: float):
-            if comp.fatal:
-                raise comp.not_called("fmi2DoStep")
-            before = comp.logged
-            comp.new_warnings.clear()
-            try:
-                # noSetFMUStatePriorToCurrentPoint true, as fmpy's doStep passes it
-                status = raw(handle, double(t), double(h), true)
-            except Exception as e:
-                comp.new_warnings.clear()
-                raise comp.error(f"fmi2DoStep failed: {e}", before) from None
-            if status > 1:
-                raise comp.failed("fmi2DoStep", status, before)
-            if comp.new_warnings:
-                comp.report_warnings("fmi2DoStep")
-        return do_step
+        return comp.stepper()
 
 
-def _raw_call(comp: Component, function: str, raw, vrs, n: int, values) -> Callable[[], None]:
-    """A get or set of `n` values (`vrs` and `values` ctypes arrays or pointers) through the C
-    function `raw` (Component.raw), with the failures and warnings of Component.call."""
-    handle, n = ctypes.c_void_p(comp.fmu.component), ctypes.c_size_t(n)
-
+def _raw_call(comp: Component, function: str, raw: Callable[[], int], keep) -> Callable[[], None]:
+    """A get or set through `raw` (:meth:`Component.transfer`: the C function with its
+    arguments made once), with the failures and warnings of Component.call; `keep`: the array
+    the call reads or writes, kept alive with it."""
     def call():
         if comp.fatal:
             raise comp.not_called(function)
         before = comp.logged
         comp.new_warnings.clear()
         try:
-            status = raw(handle, vrs, n, values)
+            status = raw()
         except Exception as e:
             comp.new_warnings.clear()
             raise comp.error(f"{function} failed: {e}", before) from None
@@ -188,4 +167,5 @@ def _raw_call(comp: Component, function: str, raw, vrs, n: int, values) -> Calla
             raise comp.failed(function, status, before)
         if comp.new_warnings:
             comp.report_warnings(function)
+    call.keep = keep
     return call

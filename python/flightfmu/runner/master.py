@@ -23,6 +23,13 @@ initialization mode (``fmi2EnterInitializationMode``) and gets the bound and ``-
 of its inputs, in the same order: FMI 2.0 (section 4.2.4) lets an input be set in
 initialization mode, not before, since an input has no ``initial`` attribute.
 
+An FMI 3.0 component gets the same calls in their FMI 3.0 form (:mod:`.component`):
+``fmi3InstantiateCoSimulation`` (no Event Mode, no early return), no setup call (FMI 3.0 has
+none) but the start and stop time given to ``fmi3EnterInitializationMode``, its Float64, Int32,
+Boolean and String variables set and got as the Real, Integer, Boolean and String ones of FMI
+2.0 (so that the two versions connect), ``fmi3DoStep``, ``fmi3Terminate``; its statuses are
+taken as fmi2's are.
+
 Initialization, for every component in order: its connected inputs are set to the current
 values of their sources (over a bound or ``--set`` value of the same input), then it leaves
 initialization mode (``fmi2ExitInitializationMode``). A source earlier in the order has left
@@ -84,7 +91,7 @@ from typing import Any, Callable, Iterable
 from fmpy.fmi2 import (calloc, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions,
                        fmi2CallbackLoggerTYPE, free)
 
-from .component import Component, base_type, base_unit, typed
+from .component import Component, base_type, base_unit, open_component, typed
 from .errors import RunError, RunWarning, with_article
 from .exchange import Exchange
 from .ssd import Connection, SystemSpec
@@ -188,7 +195,7 @@ class Master:
         self.spec = spec
         self.components: dict[str, Component] = {}
         for c in spec.components:
-            self.components[c.name] = Component(c, os.path.join(work_dir, f"fmu-{len(self.components)}"))
+            self.components[c.name] = open_component(c, os.path.join(work_dir, f"fmu-{len(self.components)}"))
         self.callbacks = self._callbacks()
         self.links: dict[str, list[Link]] = {n: [] for n in self.components}
         driven = {}
@@ -201,7 +208,7 @@ class Master:
         for name, comp in self.components.items():
             by_type: dict[str, list] = {}
             for v in comp.md.modelVariables:
-                if v.causality == "output":
+                if v.causality == "output" and comp.exchanges(v):
                     by_type.setdefault(base_type(v), []).append(v.valueReference)
             for link in (l for links in self.links.values() for l in links if l.source is comp):
                 vrs = by_type.setdefault(link.kind, [])
@@ -316,6 +323,8 @@ class Master:
                               "as SSP prescribes", RunWarning, stacklevel=4)
                 continue
             v = comp.variables[b.variable]
+            if not comp.exchanges(v):
+                raise RunError(comp.not_exchanged(v, b.origin))
             if v.causality not in ("parameter", "input") or v.variability == "constant":
                 warnings.warn(f"{b.origin}: {b.component}.{b.variable} is {with_article(v.variability)} {v.causality}, "
                               "which cannot be parameterized; its value is ignored", RunWarning, stacklevel=4)
@@ -340,7 +349,7 @@ class Master:
         for comp in self.order:
             comp.time = start
             comp.instantiate(self.callbacks)
-            comp.call("fmi2SetupExperiment", lambda: comp.fmu.setupExperiment(startTime=start, stopTime=stop))
+            comp.setup_experiment(start, stop)
             for v, value, _ in values[comp.name]:
                 if v.causality != "input":
                     comp.set_values({base_type(v): ([v.valueReference], [value])})
@@ -350,13 +359,13 @@ class Master:
         order, its connected inputs, and out of initialization mode; then every output read,
         and the connections of `scales` ({"C.v": k}) scaled about their values now."""
         for comp in self.order:
-            comp.call("fmi2EnterInitializationMode", comp.fmu.enterInitializationMode)
+            comp.enter_initialization()
             for v, value, _ in values[comp.name]:
                 if v.causality == "input":
                     comp.set_values({base_type(v): ([v.valueReference], [value])})
         for comp in self.order:
             comp.set_values(self.inputs_of(comp, fresh=True))
-            comp.call("fmi2ExitInitializationMode", comp.fmu.exitInitializationMode)
+            comp.exit_initialization()
         for comp in self.order:
             self.refresh(comp)
         self.unscale()
@@ -433,7 +442,7 @@ class Master:
 
     def terminate(self):
         for comp in self.order:
-            comp.call("fmi2Terminate", comp.fmu.terminate)
+            comp.terminate()
 
     def free(self, keep_libraries: bool = False):
         """Frees every instance (and unloads its library, unless `keep_libraries`: then the

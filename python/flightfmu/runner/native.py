@@ -1,6 +1,9 @@
 """The native engine: the master loop of :mod:`.master` in Rust (the ``engine/`` crate), called
 through ctypes, which releases the GIL during the call, so that threads fly in parallel.
 
+FMI 2.0 only: a system with an FMI 3.0 component is refused with engine="native" (a RunError
+naming the component) and flown by the Python engine with engine="auto".
+
 The Python side stays the one reader of the SSD: :class:`.master.Master` resolves the system
 (the components, their connections and order, what each step reads), :meth:`Master.start_values`
 the bindings and ``--set`` values, :class:`.recorder.Recorder` the columns; the library gets
@@ -128,6 +131,11 @@ class Native:
                            "`cargo xtask demo` or `cargo xtask dist` builds it")
 
     def __init__(self, master):
+        for comp in master.components.values():
+            if comp.version != "2.0":
+                raise RunError(f"component {comp.name}: {comp.md.modelName} is FMI {comp.md.fmiVersion}; the native "
+                               "engine flies FMI 2.0 FMUs only: fly the system with engine='python' (or 'auto', "
+                               "which picks it)")
         self.check_built()
         self.lib = lib = library()
         self.do_step_seconds = None

@@ -19,14 +19,14 @@ def columns(master: Master, record: Iterable[str] | None) -> list[tuple[Componen
     output in SSD order, or exactly those of `record` ("component.variable")."""
     if record is None:
         return [(c, v) for c in master.components.values() for v in c.md.modelVariables
-                if v.causality == "output" and v.type in ("Real", "Integer", "Enumeration", "Boolean")]
+                if v.causality == "output" and c.exchanges(v) and base_type(v) in ("Real", "Integer", "Boolean")]
     result = []
     for target in record:
         name, variable = split_name(target, "--record")
         if name not in master.components:
             raise RunError(f"--record {target}: there is no component {name}")
         v = master.components[name].variable(variable, f"--record {target}")
-        if v.type == "String":
+        if base_type(v) == "String":
             raise RunError(f"--record {target}: String variables cannot be recorded")
         result.append((master.components[name], v))
     return result
@@ -42,7 +42,7 @@ class Recorder:
     def __init__(self, master: Master, record: Iterable[str] | None):
         self.master = master
         self.columns = columns(master, record)
-        self.dtype = [("time", float)] + [(f"{c.name}.{v.name}", {"Real": float, "Boolean": bool}.get(v.type, np.int64))
+        self.dtype = [("time", float)] + [(f"{c.name}.{v.name}", {"Real": float, "Boolean": bool}.get(base_type(v), np.int64))
                                           for c, v in self.columns]
         # Extra reads for recorded variables that are not outputs.
         self.extra: dict[str, dict[str, list[int]]] = {}

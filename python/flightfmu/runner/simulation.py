@@ -92,6 +92,9 @@ class System:
                 raise RunError(f"{ssp_path} does not exist")
             self.path = ssp_path
             self.master = Master(self.spec, self.work_dir)
+            fmi3 = [c.name for c in self.master.components.values() if c.version != "2.0"]
+            if fmi3 and engine == "auto":
+                self.engine = "python"  # the native engine flies FMI 2.0 only
             if self.engine == "native":
                 self.native = Native(self.master)
         except BaseException:
