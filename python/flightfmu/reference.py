@@ -17,6 +17,7 @@ from typing import Callable
 
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi3 import FMU3Slave
 
 from flightfmu.files import directory_problem, dist_problem
 
@@ -122,48 +123,51 @@ SCENARIOS: dict[str, Scenario] = {
 }
 
 
-class _Typed:
-    """Get and set by name, typed by the model description."""
+# Each variable type: how a value is converted, and the name of fmpy's get and set methods.
+TYPES = {"Real": (float, "Real"), "Integer": (int, "Integer"), "Boolean": (bool, "Boolean"),
+         "String": (str, "String"), "Float64": (float, "Float64"), "Int32": (int, "Int32")}
 
-    def __init__(self, fmu: FMU2Slave, md):
+
+class _Typed:
+    """Get and set by name, typed by the model description (FMI 2.0 Real, Integer, Boolean,
+    String; FMI 3.0 Float64, Int32, Boolean, String)."""
+
+    def __init__(self, fmu: FMU2Slave | FMU3Slave, md):
         self.fmu = fmu
         self.variables = {v.name: v for v in md.modelVariables}
 
     def set(self, values: dict):
         for name, value in values.items():
             v = self.variables[name]
-            if v.type == "Real":
-                self.fmu.setReal([v.valueReference], [float(value)])
-            elif v.type == "Integer":
-                self.fmu.setInteger([v.valueReference], [int(value)])
-            elif v.type == "Boolean":
-                self.fmu.setBoolean([v.valueReference], [bool(value)])
-            else:
-                self.fmu.setString([v.valueReference], [str(value)])
+            convert, method = TYPES[v.type]
+            getattr(self.fmu, f"set{method}")([v.valueReference], [convert(value)])
 
     def get(self, names: list[str]) -> list[float]:
         values = []
         for name in names:
             v = self.variables[name]
-            getter = {"Real": self.fmu.getReal, "Integer": self.fmu.getInteger, "Boolean": self.fmu.getBoolean}[v.type]
-            values.append(float(getter([v.valueReference])[0]))
+            values.append(float(getattr(self.fmu, f"get{TYPES[v.type][1]}")([v.valueReference])[0]))
         return values
 
 
 def simulate(fmu_path: str, scenario: Scenario) -> tuple[list[str], list[list[float]]]:
-    """Runs `scenario` on the FMU; returns the column names and the rows (one per
-    communication point, from the start)."""
+    """Runs `scenario` on the FMU (FMI 2.0 or 3.0 Co-Simulation); returns the column names
+    and the rows (one per communication point, from the start)."""
     md = read_model_description(fmu_path)
+    fmi3 = md.fmiVersion.startswith("3.")
     inputs = [v.name for v in md.modelVariables if v.causality == "input"]
     outputs = [v.name for v in md.modelVariables if v.causality == "output"]
-    fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu_path), modelIdentifier=md.coSimulation.modelIdentifier,
-                    instanceName="reference")
+    fmu = (FMU3Slave if fmi3 else FMU2Slave)(guid=md.guid, unzipDirectory=extract(fmu_path),
+                                             modelIdentifier=md.coSimulation.modelIdentifier, instanceName="reference")
     typed = _Typed(fmu, md)
     rows = []
     fmu.instantiate()
     try:
-        fmu.setupExperiment(startTime=0.0)
-        fmu.enterInitializationMode()
+        if fmi3:
+            fmu.enterInitializationMode(startTime=0.0)
+        else:
+            fmu.setupExperiment(startTime=0.0)
+            fmu.enterInitializationMode()
         typed.set(scenario.parameters)
         typed.set(scenario.inputs(0.0, {}))
         fmu.exitInitializationMode()
