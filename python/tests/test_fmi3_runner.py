@@ -39,12 +39,12 @@ def dist3(name: str) -> str:
 
 
 def largest_difference(a: np.ndarray, b: np.ndarray, columns=None) -> tuple[float, str]:
-    """The largest |a - b| over the common numeric columns of two runs, and its column."""
+    """The largest |a - b| over the columns of two runs, and where."""
     assert a.dtype.names == b.dtype.names
-    worst, where = 0.0, ""
+    worst, where = 0.0, f"all {len(a.dtype.names)} columns identical"
     for name in columns or a.dtype.names:
         d = float(np.max(np.abs(a[name].astype(float) - b[name].astype(float))))
-        if d > worst or not where:
+        if d > worst:
             worst, where = d, name
     return worst, where
 
@@ -58,8 +58,9 @@ def test_each_fmu_gives_the_same_outputs_through_fmi_2_and_fmi_3(name):
     assert a.shape == b.shape
     scale = np.maximum(1.0, np.abs(a))
     worst = np.unravel_index(np.argmax(np.abs(a - b) / scale), a.shape)
-    print(f"{name}: largest FMI 2.0 vs 3.0 difference {abs(a - b)[worst]:.3g} ({columns[worst[1]]} at "
-          f"t = {a[worst[0], 0]:g} s)")
+    print(f"{name}: largest FMI 2.0 vs 3.0 difference {abs(a - b)[worst]:.3g} " +
+          (f"({columns[worst[1]]} at t = {a[worst[0], 0]:g} s)" if a[worst] != b[worst] else
+           f"(all {len(columns)} columns identical over {len(a)} rows)"))
     np.testing.assert_allclose(b, a, rtol=1e-12, atol=1e-12)
 
 
@@ -107,7 +108,7 @@ def test_another_vendors_fmi_2_controller_with_our_fmi_3_plant_flies_as_with_our
         ssp = system(tmp_path / f"{name}.ssp", {"F16": "resources/F16.fmu", "Controller": "resources/Controller.fmu"},
                      ["F16.alpha Controller.u", "Controller.y F16.elevator_cmd"],
                      {"resources/F16.fmu": f16, "resources/Controller.fmu": controller_fmu})
-        return run(ssp, stop=5.0, step=0.01, overrides={"Controller.k": -0.5})
+        return run(ssp, stop=5.0, step=0.01, overrides={"Controller.k": 0.5})
 
     ours, theirs = flown(dist("F16.fmu"), "Fmi2"), flown(dist3("F16.fmu"), "Mixed")
     assert np.ptp(ours["Controller.y"]) > 1e-4  # the controller moved the elevator
@@ -201,3 +202,36 @@ def test_the_linearizer_gives_the_fmi_2_loops_from_the_fmi_3_plant_under_the_fmi
             np.testing.assert_allclose(getattr(y.L, m), getattr(x.L, m), rtol=1e-9, atol=1e-9, err_msg=y.name)
             worst = max(worst, float(np.max(np.abs(getattr(y.L, m) - getattr(x.L, m)), initial=0.0)))
     print(f"F16Autopilot linearized: largest FMI 2.0 vs 3.0 difference {worst:.3g}")
+
+
+@pytest.mark.parametrize("system", ["F16PaperPath", "DuctedFanPaperAttitude"])
+def test_the_linearizer_gives_the_fmi_2_paper_systems_poles_from_the_fmi_3_ones(system):
+    """test_linear_analysis's paper systems (the components without Model Exchange held, as
+    Co-Simulation instances), FMI 3.0 against FMI 2.0."""
+    from flightfmu.linearize.closed_loop import analyze
+    from test_linear_analysis import QUIET
+
+    held = [c.name for c in read_ssd(swapped_dir(dist(f"{system}.ssp"))).components
+            if zipfile.ZipFile(c.source).read("modelDescription.xml").count(b"<ModelExchange") == 0]
+    assert held
+    ours = analyze(dist(f"{system}.ssp"), QUIET, hold=held)
+    theirs = analyze(dist3(f"{system}.ssp"), QUIET, hold=held)
+    assert [p.derivatives.split(" ")[0] for p in theirs.wiring.parts] == \
+        [p.derivatives.split(" ")[0].replace("fmi2", "fmi3") for p in ours.wiring.parts]
+    a = np.array([p.eigenvalue for p in ours.poles])
+    b = np.array([p.eigenvalue for p in theirs.poles])
+    print(f"{system} linearized ({', '.join(held)} held): largest FMI 2.0 vs 3.0 difference of a pole "
+          f"{float(np.max(np.abs(a - b))):.3g}")
+    np.testing.assert_allclose(b, a, rtol=1e-9, atol=1e-9)
+
+
+def swapped_dir(ssp: str) -> str:
+    """`ssp` unpacked in a directory of its own (removed at exit)."""
+    import atexit
+    import tempfile
+
+    directory = tempfile.mkdtemp(prefix="fmi3-test-")
+    atexit.register(shutil.rmtree, directory, ignore_errors=True)
+    with zipfile.ZipFile(ssp) as z:
+        z.extractall(directory)
+    return directory
