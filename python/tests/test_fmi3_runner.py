@@ -175,7 +175,8 @@ def test_the_linearizer_gives_the_fmi_2_model_from_the_fmi_3_plant(name):
     assert theirs.derivatives == "fmi3GetDirectionalDerivative (exact)"
     assert (theirs.states, theirs.inputs, theirs.outputs) == (ours.states, ours.inputs, ours.outputs)
     pairs = list(zip((ours.A, ours.B, ours.C, ours.D), (theirs.A, theirs.B, theirs.C, theirs.D)))
-    print(f"{name} linearized: largest FMI 2.0 vs 3.0 difference {max(float(np.max(np.abs(x - y))) for x, y in pairs):.3g}")
+    worst = max(float(np.max(np.abs(x - y))) for x, y in pairs)
+    print(f"{name} linearized: largest FMI 2.0 vs 3.0 difference {worst:.3g}")
     for x, y in pairs:
         np.testing.assert_allclose(y, x, rtol=1e-12, atol=1e-12)
 

@@ -34,8 +34,8 @@ with a message: nested systems, parameter mappings, FMI 1.0 and Model Exchange-o
 FMI 3.0 variables other than Float64, Int32, Boolean and String (arrays, clocks, ...).
 
 The parts, one module each: :mod:`.ssd` reads the SSD, :mod:`.component` wraps one FMU
-instance (FMI 2.0 or 3.0 behind one interface), :mod:`.master` wires, orders and steps the components (its docstring states the
-master algorithm exactly), :mod:`.exchange` keeps the values exchanged in the steps in arrays
+instance (FMI 2.0 or 3.0 behind one interface), :mod:`.master` wires, orders and steps the
+components (its docstring states the master algorithm exactly), :mod:`.exchange` keeps the values exchanged in the steps in arrays
 and makes the FMI calls of the steps, :mod:`.recorder` keeps the results, :mod:`.progress` draws the
 progress bar, :mod:`.pacing` holds a run to the clock, :mod:`.simulation` runs an SSP with them, :mod:`.cli` is
 the command line; :mod:`.native` flies the same master loop in Rust (``engine="native"``: the same calls

@@ -15,8 +15,9 @@ from .simulation import ENGINES, run
 
 def main(argv: list[str] | None = None, prog: str = "python -m flightfmu.runner") -> int:
     parser = argparse.ArgumentParser(prog=prog,
-                                     description="Runs an SSP 1.0 system of FMI 2.0 and 3.0 Co-Simulation FMUs with fmpy "
-                                                 "(the master algorithm: the docstring of flightfmu.runner.master).")
+                                     description="Runs an SSP 1.0 system of FMI 2.0 and 3.0 Co-Simulation FMUs with "
+                                                 "fmpy (the master algorithm: the docstring of "
+                                                 "flightfmu.runner.master).")
     parser.add_argument("ssp", help="the .ssp (or an unpacked SSP directory, or an .ssd), or a bundled system's "
                                       "name such as F16PaperPath (flightfmu fmus lists them)")
     parser.add_argument("--start", type=float, help="start time, s (default: the SSD's, else 0)")

@@ -42,7 +42,8 @@ class Recorder:
     def __init__(self, master: Master, record: Iterable[str] | None):
         self.master = master
         self.columns = columns(master, record)
-        self.dtype = [("time", float)] + [(f"{c.name}.{v.name}", {"Real": float, "Boolean": bool}.get(base_type(v), np.int64))
+        numpy_type = {"Real": float, "Boolean": bool}
+        self.dtype = [("time", float)] + [(f"{c.name}.{v.name}", numpy_type.get(base_type(v), np.int64))
                                           for c, v in self.columns]
         # Extra reads for recorded variables that are not outputs.
         self.extra: dict[str, dict[str, list[int]]] = {}
