@@ -187,3 +187,11 @@ def test_the_native_engine_refuses_the_fmi_3_fmu_by_name(gain3, tmp_path):
             Native(master)
     finally:
         master.free()
+
+
+def test_engine_auto_flies_a_system_with_an_fmi_3_fmu_in_python(gain3, tmp_path):
+    ssp = alone(tmp_path, gain3)
+    with System(ssp, engine="auto") as s:
+        assert s.engine == "python" and s.native is None
+        rows = s.run(stop=0.05, step=0.01, overrides={"Gain.u": 1.0})
+    np.testing.assert_array_equal(rows["Gain.y"], [0.0] + [1.0] * 5)
