@@ -86,15 +86,36 @@ def swapped(ssp: str, component: str, fmu: str, work) -> str:
     return directory
 
 
-@pytest.mark.parametrize("system, plant", [("F16PaperPath", "F16"), ("DuctedFanPaperAttitude", "DuctedFan")])
-def test_our_fmi_3_plant_under_our_fmi_2_controllers_flies_as_the_fmi_2_system(system, plant, tmp_path):
-    mixed = swapped(dist(f"{system}.ssp"), plant, dist3(f"{plant}.fmu"), tmp_path)
-    versions = {c.name: c.version for c in Master(read_ssd(mixed), str(tmp_path / "work")).components.values()}
-    assert versions[plant] == "3.0" and set(versions.values()) == {"2.0", "3.0"}, versions
+def mixed(system: str, components: list[str], work) -> str:
+    """The FMI 2.0 `system` with its `components` taken from the FMI 3.0 one (their FMUs as
+    that SSP carries them: the guidance's with its mission in its resources)."""
+    fmi3 = os.path.join(work, "fmi3")
+    with zipfile.ZipFile(dist3(f"{system}.ssp")) as z:
+        z.extractall(fmi3)
+    sources = {c.name: c.source for c in read_ssd(fmi3).components}
+    directory = os.path.join(work, "fmi2")
+    with zipfile.ZipFile(dist(f"{system}.ssp")) as z:
+        z.extractall(directory)
+    for c in read_ssd(directory).components:
+        if c.name in components:
+            shutil.copy(sources[c.name], c.source)
+    return directory
+
+
+@pytest.mark.parametrize("system, components", [
+    ("F16PaperPath", ["F16"]), ("DuctedFanPaperAttitude", ["DuctedFan"]),
+    ("F16PaperPath", ["Guidance", "Autopilot"]),  # FMI 3.0 controllers flying the FMI 2.0 plant
+    ("DuctedFanMission", ["Guidance"]),  # its Int32 phase and Boolean landed into FMI 2.0 inputs
+    ("DuctedFanMission", ["DuctedFan", "Sensors"]),
+])
+def test_systems_mixing_fmi_2_and_fmi_3_components_fly_as_the_fmi_2_system(system, components, tmp_path):
+    directory = mixed(system, components, str(tmp_path))
+    versions = {c.name: c.version for c in Master(read_ssd(directory), str(tmp_path / "work")).components.values()}
+    assert {n for n, v in versions.items() if v == "3.0"} == set(components) and "2.0" in versions.values()
     ours = run(dist(f"{system}.ssp"))
-    theirs = run(mixed)
+    theirs = run(directory)
     worst, where = largest_difference(ours, theirs)
-    print(f"{system} with the FMI 3.0 {plant}: largest difference {worst:.3g} ({where})")
+    print(f"{system} with {', '.join(components)} FMI 3.0: largest difference {worst:.3g} ({where})")
     for column in ours.dtype.names:
         np.testing.assert_allclose(theirs[column].astype(float), ours[column].astype(float), rtol=1e-9, atol=1e-9,
                                    err_msg=column)
