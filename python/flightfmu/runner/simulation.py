@@ -75,8 +75,6 @@ class System:
         self.keep_libraries = keep_libraries
         self.native: Native | None = None
         self.master: Master | None = None
-        if self.engine == "native":
-            Native.check_built()
         self.work_dir = tempfile.mkdtemp(prefix="flightfmu-run-")
         try:
             if os.path.isfile(ssp_path) and zipfile.is_zipfile(ssp_path):
@@ -96,7 +94,7 @@ class System:
             if fmi3 and engine == "auto":
                 self.engine = "python"  # the native engine flies FMI 2.0 only
             if self.engine == "native":
-                self.native = Native(self.master)
+                self.native = Native(self.master)  # refuses FMI 3.0 components, then checks the build
         except BaseException:
             self.close()
             raise
