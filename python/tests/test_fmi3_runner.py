@@ -257,3 +257,33 @@ def swapped_dir(ssp: str) -> str:
     with zipfile.ZipFile(ssp) as z:
         z.extractall(directory)
     return directory
+
+
+def test_an_fmi_3_plants_state_is_taken_and_restored_through_the_component_interface(tmp_path):
+    master = Master(read_ssd(swapped_dir(dist3("F16OpenLoop.ssp"))), str(tmp_path / "work"))
+    try:
+        values = master.start_values([])
+        master.set_up(0.0, 10.0, values)
+        master.initialize(values)
+        f16 = master.components["F16"]
+        assert f16.version == "3.0"
+        vt = [f16.variables["vt"].valueReference]
+        elevator = {"Real": ([f16.variables["elevator_cmd"].valueReference], [0.1])}
+        f16.do_step(0.0, 0.01)
+        trim = f16.get_values("Real", vt)
+        state = f16.get_state()
+        f16.set_values(elevator)
+        for k in (1, 2, 3):
+            f16.do_step(0.01 * k, 0.01)
+        moved = f16.get_values("Real", vt)
+        assert moved != trim
+        f16.set_state(state)
+        assert f16.get_values("Real", vt) == trim
+        f16.set_values(elevator)
+        for k in (1, 2, 3):
+            f16.do_step(0.01 * k, 0.01)
+        assert f16.get_values("Real", vt) == moved
+        f16.free_state(state)
+        master.terminate()
+    finally:
+        master.free()
