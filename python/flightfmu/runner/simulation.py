@@ -75,8 +75,6 @@ class System:
         self.keep_libraries = keep_libraries
         self.native: Native | None = None
         self.master: Master | None = None
-        if self.engine == "native":
-            Native.check_built()
         self.work_dir = tempfile.mkdtemp(prefix="flightfmu-run-")
         try:
             if os.path.isfile(ssp_path) and zipfile.is_zipfile(ssp_path):
@@ -92,8 +90,11 @@ class System:
                 raise RunError(f"{ssp_path} does not exist")
             self.path = ssp_path
             self.master = Master(self.spec, self.work_dir)
+            fmi3 = [c.name for c in self.master.components.values() if c.version != "2.0"]
+            if fmi3 and engine == "auto":
+                self.engine = "python"  # the native engine flies FMI 2.0 only
             if self.engine == "native":
-                self.native = Native(self.master)
+                self.native = Native(self.master)  # refuses FMI 3.0 components, then checks the build
         except BaseException:
             self.close()
             raise
