@@ -1,7 +1,10 @@
 //! The binaries inside every archive of `dist/`, read as files (ELF, PE, Mach-O): one library
 //! per platform, each exporting the fmi2 functions of the interfaces its description declares
-//! (34 for Co-Simulation, 44 with Model Exchange) and nothing else, for the right architecture; and the workspace's `fmus/*` crates, checked against the one list of FMUs.
-//! The archives are those `cargo xtask dist` writes, with every platform.
+//! (34 for Co-Simulation, 44 with Model Exchange) and nothing else, for the right architecture
+//! (the universal macOS one in `darwin64` and `aarch64-darwin`); those of `dist/fmi3/`, one
+//! per FMI 3.0 platform folder, each exporting the 75 functions of `fmi3Functions.h` and
+//! nothing else; and the workspace's `fmus/*` and `fmus3/*` crates, checked against the one
+//! list of FMUs. The archives are those `cargo xtask dist` writes, with every platform.
 
 mod common;
 
@@ -66,6 +69,85 @@ const FMI2_MODEL_EXCHANGE: [&str; 10] = [
     "fmi2GetNominalsOfContinuousStates",
 ];
 
+/// `fmi3Functions.h` of FMI 3.0: the 75 functions every FMI 3.0 library exports.
+const FMI3_FUNCTIONS: [&str; 75] = [
+    "fmi3GetVersion",
+    "fmi3SetDebugLogging",
+    "fmi3InstantiateModelExchange",
+    "fmi3InstantiateCoSimulation",
+    "fmi3InstantiateScheduledExecution",
+    "fmi3FreeInstance",
+    "fmi3EnterInitializationMode",
+    "fmi3ExitInitializationMode",
+    "fmi3EnterEventMode",
+    "fmi3Terminate",
+    "fmi3Reset",
+    "fmi3GetFloat32",
+    "fmi3GetFloat64",
+    "fmi3GetInt8",
+    "fmi3GetUInt8",
+    "fmi3GetInt16",
+    "fmi3GetUInt16",
+    "fmi3GetInt32",
+    "fmi3GetUInt32",
+    "fmi3GetInt64",
+    "fmi3GetUInt64",
+    "fmi3GetBoolean",
+    "fmi3GetString",
+    "fmi3GetBinary",
+    "fmi3GetClock",
+    "fmi3SetFloat32",
+    "fmi3SetFloat64",
+    "fmi3SetInt8",
+    "fmi3SetUInt8",
+    "fmi3SetInt16",
+    "fmi3SetUInt16",
+    "fmi3SetInt32",
+    "fmi3SetUInt32",
+    "fmi3SetInt64",
+    "fmi3SetUInt64",
+    "fmi3SetBoolean",
+    "fmi3SetString",
+    "fmi3SetBinary",
+    "fmi3SetClock",
+    "fmi3GetNumberOfVariableDependencies",
+    "fmi3GetVariableDependencies",
+    "fmi3GetFMUState",
+    "fmi3SetFMUState",
+    "fmi3FreeFMUState",
+    "fmi3SerializedFMUStateSize",
+    "fmi3SerializeFMUState",
+    "fmi3DeserializeFMUState",
+    "fmi3GetDirectionalDerivative",
+    "fmi3GetAdjointDerivative",
+    "fmi3EnterConfigurationMode",
+    "fmi3ExitConfigurationMode",
+    "fmi3GetIntervalDecimal",
+    "fmi3GetIntervalFraction",
+    "fmi3GetShiftDecimal",
+    "fmi3GetShiftFraction",
+    "fmi3SetIntervalDecimal",
+    "fmi3SetIntervalFraction",
+    "fmi3SetShiftDecimal",
+    "fmi3SetShiftFraction",
+    "fmi3EvaluateDiscreteStates",
+    "fmi3UpdateDiscreteStates",
+    "fmi3EnterContinuousTimeMode",
+    "fmi3CompletedIntegratorStep",
+    "fmi3SetTime",
+    "fmi3SetContinuousStates",
+    "fmi3GetContinuousStateDerivatives",
+    "fmi3GetEventIndicators",
+    "fmi3GetContinuousStates",
+    "fmi3GetNominalsOfContinuousStates",
+    "fmi3GetNumberOfEventIndicators",
+    "fmi3GetNumberOfContinuousStates",
+    "fmi3EnterStepMode",
+    "fmi3GetOutputDerivatives",
+    "fmi3DoStep",
+    "fmi3ActivateModelPartition",
+];
+
 /// The `modelDescription.xml` of `dist/<identifier>.fmu`.
 fn description(identifier: &str) -> String {
     let file = std::fs::File::open(common::dist_fmu(identifier)).unwrap();
@@ -98,7 +180,18 @@ fn expected_exports(fmu: &flightfmu::models::Fmu) -> BTreeSet<String> {
 
 /// The entries of `dist/<identifier>.fmu` under `binaries/`, with their bytes.
 fn binaries(identifier: &str) -> Vec<(String, Vec<u8>)> {
-    let file = std::fs::File::open(common::dist_fmu(identifier)).unwrap();
+    binaries_of(&common::dist_fmu(identifier))
+}
+
+/// The entries of `dist/fmi3/<identifier>.fmu` under `binaries/`.
+fn fmi3_binaries(identifier: &str) -> Vec<(String, Vec<u8>)> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    binaries_of(&root.join("dist/fmi3").join(format!("{identifier}.fmu")))
+}
+
+fn binaries_of(archive: &Path) -> Vec<(String, Vec<u8>)> {
+    let file = std::fs::File::open(archive)
+        .unwrap_or_else(|e| panic!("{}: {e}: run `cargo xtask dist`", archive.display()));
     let mut zip = zip::ZipArchive::new(file).unwrap();
     let mut entries = Vec::new();
     for i in 0..zip.len() {
@@ -166,8 +259,50 @@ fn every_archive_carries_one_library_for_each_platform() {
     for fmu in FMUS {
         let id = fmu.info.identifier;
         let found: BTreeSet<String> = binaries(id).into_iter().map(|(name, _)| name).collect();
-        let expected: BTreeSet<String> = PLATFORMS.iter().map(|p| p.library(id)).collect();
+        let expected: BTreeSet<String> = PLATFORMS
+            .iter()
+            .flat_map(|p| p.fmi2_libraries(id))
+            .collect();
         assert_eq!(found, expected, "{id}.fmu: run `cargo xtask dist`");
+        let archive = binaries(id);
+        let darwin: Vec<&Vec<u8>> = (archive.iter())
+            .filter(|(name, _)| name.contains("darwin"))
+            .map(|(_, bytes)| bytes)
+            .collect();
+        assert!(
+            darwin.len() == 2 && darwin[0] == darwin[1],
+            "{id}.fmu: the same universal library in darwin64 and aarch64-darwin"
+        );
+    }
+}
+
+#[test]
+fn every_fmi3_archive_carries_one_library_for_each_fmi3_platform_exporting_the_75_functions() {
+    let expected: BTreeSet<String> = FMI3_FUNCTIONS.iter().map(|s| s.to_string()).collect();
+    assert_eq!(expected.len(), 75);
+    for fmu in FMUS {
+        let id = fmu.info.identifier;
+        let archive = fmi3_binaries(id);
+        let mut wanted = BTreeSet::new();
+        for platform in PLATFORMS {
+            for (folder, target) in platform.fmi3_folders.iter().zip(platform.targets) {
+                let name = format!("binaries/{folder}/{id}.{}", platform.extension);
+                wanted.insert(name.clone());
+                let (_, bytes) = (archive.iter())
+                    .find(|(n, _)| *n == name)
+                    .unwrap_or_else(|| panic!("fmi3/{id}.fmu has no {name}"));
+                let file = object::File::parse(&**bytes).unwrap();
+                assert_eq!(file.format(), format(platform), "fmi3/{id}.fmu: {name}");
+                assert_eq!(
+                    file.architecture(),
+                    architecture(target),
+                    "fmi3/{id}.fmu: {name}"
+                );
+                assert_eq!(exports(&file), expected, "fmi3/{id}.fmu: {name}");
+            }
+        }
+        let found: BTreeSet<String> = archive.into_iter().map(|(name, _)| name).collect();
+        assert_eq!(found, wanted, "fmi3/{id}.fmu");
     }
 }
 
@@ -270,4 +405,38 @@ fn the_workspace_builds_one_cdylib_for_each_listed_fmu_named_after_its_model() {
         .collect();
     listed.sort();
     assert_eq!(crates, listed, "fmus/* against flightfmu::models::FMUS");
+}
+
+#[test]
+fn the_workspace_builds_one_fmi3_cdylib_for_each_listed_fmu() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let workspace = std::fs::read_to_string(root.join("Cargo.toml")).unwrap();
+    assert!(
+        workspace.contains("\"fmus3/*\""),
+        "the workspace takes every crate in fmus3/"
+    );
+    let mut crates: Vec<(String, String)> = std::fs::read_dir(root.join("fmus3"))
+        .unwrap()
+        .map(|entry| {
+            let manifest =
+                std::fs::read_to_string(entry.unwrap().path().join("Cargo.toml")).unwrap();
+            (
+                manifest_name(&manifest, "package").unwrap(),
+                manifest_name(&manifest, "lib").unwrap(),
+            )
+        })
+        .collect();
+    crates.sort();
+    // `cargo xtask dist` finds them by these names (xtask/src/package.rs).
+    let mut listed: Vec<(String, String)> = FMUS
+        .iter()
+        .map(|f| {
+            (
+                format!("{}3", f.package),
+                format!("{}_fmi3", f.info.identifier),
+            )
+        })
+        .collect();
+    listed.sort();
+    assert_eq!(crates, listed, "fmus3/* against flightfmu::models::FMUS");
 }

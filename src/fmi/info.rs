@@ -1,8 +1,8 @@
 //! What a model says about itself besides its variables: identifier, default experiment,
 //! interfaces, continuous states, dependencies, and its identity (GUID and pointer tag).
 
-use super::fmi2;
 use super::variable::{Causality, Start, Variability, Variable};
+use super::{fmi2, fmi3};
 
 /// Per value reference of an output or state derivative, the value references of the states
 /// and inputs it depends on ([`ModelInfo::with_dependencies`]).
@@ -27,6 +27,8 @@ pub struct ModelInfo {
     /// The GUID and its hash, computed once from the description (the hash tags every
     /// instance and state pointer, checked on every call).
     identity: std::sync::OnceLock<Identity>,
+    /// FMI 3.0's `instantiationToken`, computed once from the FMI 3.0 description.
+    token: std::sync::OnceLock<String>,
     states: std::sync::OnceLock<Vec<(usize, usize)>>,
 }
 
@@ -56,6 +58,7 @@ impl ModelInfo {
             provides_directional_derivative: false,
             dependencies: None,
             identity: std::sync::OnceLock::new(),
+            token: std::sync::OnceLock::new(),
             states: std::sync::OnceLock::new(),
         }
     }
@@ -137,14 +140,22 @@ impl ModelInfo {
     }
 
     /// The GUID: a hash of the model's FMI 2.0 description written without it, so a changed
-    /// interface gets a new one. It is the model's one identity whatever the FMI version
-    /// (an FMI 3.0 description would carry it as its `instantiationToken`).
+    /// interface gets a new one (FMI 3.0's token is made the same way from its own
+    /// description: [`ModelInfo::instantiation_token`]).
     fn identity(&self) -> &Identity {
         self.identity.get_or_init(|| {
             let guid = guid_of(&fmi2::description::xml_with_guid(self, ""));
             let tag = fnv1a64(guid.as_bytes(), 0x1157_a9ce_0000_0001);
             Identity { guid, tag }
         })
+    }
+
+    /// FMI 3.0's `instantiationToken`: a hash, in the GUID's form, of the model's FMI 3.0
+    /// description written without it. It differs from the GUID, so neither version's
+    /// description or serialized state is taken by the other's binary.
+    pub fn instantiation_token(&self) -> &str {
+        self.token
+            .get_or_init(|| guid_of(&fmi3::description::xml_with_token(self, "")))
     }
 
     pub fn guid(&self) -> &str {

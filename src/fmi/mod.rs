@@ -1,5 +1,5 @@
 //! The FMI layer, once for every model: the version-neutral core here, each FMI version's
-//! C API, state machine and description in its own folder ([`fmi2`]). No model names an FMI
+//! C API, state machine and description in its own folder ([`fmi2`], [`fmi3`]). No model names an FMI
 //! version; `docs/fmi-layer.md` draws the call flow and lists the files.
 //!
 //! The core: the [`Model`] trait, the variable declarations ([`declare`], [`Variable`]), the
@@ -9,6 +9,7 @@
 
 pub mod declare;
 pub mod fmi2;
+pub mod fmi3;
 pub mod info;
 pub mod instance;
 pub mod log;
@@ -16,6 +17,7 @@ pub mod model;
 pub mod platform;
 pub mod resources;
 pub mod serialized;
+pub mod structure;
 pub mod units;
 pub mod values;
 pub mod variable;

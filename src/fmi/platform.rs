@@ -49,6 +49,20 @@ impl Platform {
         format!("binaries/{}/{identifier}.{}", self.folder, self.extension)
     }
 
+    /// Every place of this platform's library in the FMI 2.0 archive: [`Platform::library`]
+    /// and, for the universal macOS library, `aarch64-darwin` too (FMI 2.0.4's name for Apple
+    /// silicon, where some importers look instead of `darwin64`, others only in `darwin64`).
+    pub fn fmi2_libraries(&self, identifier: &str) -> Vec<String> {
+        let mut names = vec![self.library(identifier)];
+        if self.folder == "darwin64" {
+            names.push(format!(
+                "binaries/aarch64-darwin/{identifier}.{}",
+                self.extension
+            ));
+        }
+        names
+    }
+
     /// The platform this code runs on, if the FMUs are built for it.
     pub fn running() -> Option<&'static Platform> {
         let folder = match (std::env::consts::OS, std::env::consts::ARCH) {

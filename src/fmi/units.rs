@@ -187,3 +187,32 @@ pub const UNITS: &[Unit] = &[
 pub fn unit(name: &str) -> Option<&'static Unit> {
     UNITS.iter().find(|u| u.name == name)
 }
+
+/// The `<UnitDefinitions>` of a description (the same in FMI 2.0 and 3.0): the units its
+/// variables use.
+pub(crate) fn write_definitions(info: &crate::fmi::ModelInfo, x: &mut crate::xml::XmlWriter) {
+    use crate::xml::Attributes;
+    x.start("UnitDefinitions", Attributes::new());
+    for u in UNITS
+        .iter()
+        .filter(|u| info.variables.iter().any(|v| v.unit == u.name))
+    {
+        x.start("Unit", Attributes::new().with("name", u.name));
+        let exponents = u
+            .base
+            .iter()
+            .fold(Attributes::new(), |a, (b, e)| a.with(b, e));
+        x.empty(
+            "BaseUnit",
+            exponents.with_some("factor", (u.factor != 1.0).then_some(u.factor)),
+        );
+        if let Some((name, factor)) = u.display {
+            x.empty(
+                "DisplayUnit",
+                Attributes::new().with("name", name).with("factor", factor),
+            );
+        }
+        x.end();
+    }
+    x.end();
+}

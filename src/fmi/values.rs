@@ -168,7 +168,7 @@ pub fn check_set(
         }
         (Causality::Parameter, Variability::Fixed | Variability::Constant, SetPhase::Running) => {
             return Err(format!(
-                "{} is a fixed parameter: it can be set only before fmi2ExitInitializationMode (use fmi2Reset to change it)",
+                "{} is a fixed parameter: it can be set only until initialization mode is left (reset the instance to change it)",
                 v.name
             ));
         }

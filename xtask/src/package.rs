@@ -1,5 +1,6 @@
 //! `dist/<ModelIdentifier>.fmu`: the model description written from the model's own variable
-//! list, a binary for every platform, and the documentation.
+//! list, a binary for every platform, and the documentation; `dist/fmi3/<ModelIdentifier>.fmu`
+//! the same model as an FMI 3.0 FMU (its library from `fmus3/`, [`fmi3_package`]).
 //!
 //! The platforms (`flightfmu::fmi::PLATFORMS`): `linux64` (the host's own build), `win64`
 //! (x86_64-pc-windows-gnu, MinGW-w64, its GNU runtime linked in), `aarch64-linux` (FMI 3.0's
@@ -10,7 +11,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use flightfmu::fmi::{fmi2, Causality, ModelInfo, Platform, Start, PLATFORMS};
+use flightfmu::fmi::{fmi2, fmi3, Causality, ModelInfo, Platform, Start, PLATFORMS};
 
 use crate::{cargo, run, toolchain};
 
@@ -54,7 +55,13 @@ pub fn dist_into(root: &Path, which: Platforms, dist: &Path) -> Result<Vec<PathB
         .iter()
         .map(|fmu| package(root, fmu, &platforms, host, dist))
         .collect::<Result<Vec<_>, _>>()?;
-    built.extend(crate::ssp::dist(dist)?);
+    built.extend(crate::ssp::dist(dist, fmi2::model_description)?);
+    let dist3 = dist.join("fmi3");
+    std::fs::create_dir_all(&dist3).map_err(|e| format!("{}: {e}", dist3.display()))?;
+    for fmu in FMUS {
+        built.push(package_fmi3(root, fmu, &platforms, host, &dist3)?);
+    }
+    built.extend(crate::ssp::dist(&dist3, fmi3::model_description)?);
     Ok(built)
 }
 
@@ -81,10 +88,14 @@ fn build(root: &Path, platform: &Platform, host: &Platform) -> Result<(), String
         "building the FMUs and the runner's engine for {}",
         platform.folder
     );
+    let fmi3_packages: Vec<String> = FMUS.iter().map(fmi3_package).collect();
     let mut packages: Vec<&str> = FMUS.iter().map(|fmu| fmu.package).collect();
+    packages.extend(fmi3_packages.iter().map(String::as_str));
     packages.push(ENGINE.0);
     if platform.folder == "darwin64" && !std::ptr::eq(platform, host) {
+        let fmi3_libraries: Vec<String> = FMUS.iter().map(fmi3_library).collect();
         let mut identifiers: Vec<&str> = FMUS.iter().map(|fmu| fmu.info.identifier).collect();
+        identifiers.extend(fmi3_libraries.iter().map(String::as_str));
         identifiers.push(ENGINE.1);
         return crate::macos::build(root, platform, &packages, &identifiers);
     }
@@ -135,32 +146,54 @@ fn built_library(root: &Path, platform: &Platform, host: &Platform, identifier: 
     folder.join(format!("{prefix}{identifier}.{}", platform.extension))
 }
 
-fn package(
+/// The Cargo package of an FMU's FMI 3.0 library (`fmus3/<dir>/Cargo.toml`): the FMI 2.0
+/// one's name with a 3.
+pub fn fmi3_package(fmu: &Fmu) -> String {
+    format!("{}3", fmu.package)
+}
+
+/// The name of an FMU's FMI 3.0 library as Cargo builds it (`<Id>_fmi3`, beside the FMI 2.0
+/// one's `<Id>`); the archive names it `<Id>`.
+pub fn fmi3_library(fmu: &Fmu) -> String {
+    format!("{}_fmi3", fmu.info.identifier)
+}
+
+/// FMI 3.0's folders of `platform` in an archive, each with its library as built: one per
+/// target (FMI 3.0 has no universal macOS folder: each gets its own architecture's slice),
+/// the host's own only where the host's build has only its own.
+fn fmi3_binaries(
     root: &Path,
-    fmu: &Fmu,
-    platforms: &[&Platform],
+    platform: &Platform,
     host: &Platform,
-    dist: &Path,
-) -> Result<PathBuf, String> {
-    let id = fmu.info.identifier;
-    let template = std::fs::read_to_string(root.join(fmu.documentation))
-        .map_err(|e| format!("{}: {e}", fmu.documentation))?;
-    let documentation = crate::documentation::page(id, &template, &variables_table(fmu.info));
-    let mut entries: Vec<(String, Vec<u8>)> = vec![(
-        "modelDescription.xml".into(),
-        fmi2::model_description(fmu.info).into_bytes(),
-    )];
-    for platform in platforms {
-        let library = built_library(root, platform, host, id);
-        let binary = std::fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
-        entries.push((platform.library(id), binary));
+    library: &str,
+) -> Vec<(&'static str, PathBuf)> {
+    if std::ptr::eq(platform, host) {
+        let arch = std::env::consts::ARCH;
+        let folder = (platform.fmi3_folders.iter())
+            .find(|f| f.starts_with(arch))
+            .unwrap_or(&platform.fmi3_folders[0]);
+        return vec![(folder, built_library(root, platform, host, library))];
     }
-    entries.push((
-        "documentation/index.html".into(),
-        documentation.into_bytes(),
-    ));
-    let path = dist.join(format!("{id}.fmu"));
-    let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    if platform.folder != "darwin64" {
+        return vec![(
+            platform.fmi3_folders[0],
+            built_library(root, platform, host, library),
+        )];
+    }
+    (platform.fmi3_folders.iter().zip(platform.targets))
+        .map(|(folder, target)| {
+            let path = root.join("target").join(target).join("release");
+            (
+                *folder,
+                path.join(format!("lib{library}.{}", platform.extension)),
+            )
+        })
+        .collect()
+}
+
+/// Writes one archive: its entries, in order.
+fn write_archive(root: &Path, path: &Path, entries: Vec<(String, Vec<u8>)>) -> Result<(), String> {
+    let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let options = crate::release::zip_options(root);
     for (name, bytes) in entries {
@@ -169,6 +202,69 @@ fn package(
         zip.write_all(&bytes).map_err(|e| e.to_string())?;
     }
     zip.finish().map_err(|e| e.to_string())?;
+    Ok(())
+}
+
+fn read(path: &Path) -> Result<Vec<u8>, String> {
+    std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// `dist/fmi3/<Id>.fmu`: the FMI 3.0 description, the FMI 3.0 library of every platform in
+/// FMI 3.0's folders, the same documentation as the FMI 2.0 archive's.
+fn package_fmi3(
+    root: &Path,
+    fmu: &Fmu,
+    platforms: &[&Platform],
+    host: &Platform,
+    dist: &Path,
+) -> Result<PathBuf, String> {
+    let id = fmu.info.identifier;
+    let mut entries: Vec<(String, Vec<u8>)> = vec![(
+        "modelDescription.xml".into(),
+        fmi3::model_description(fmu.info).into_bytes(),
+    )];
+    for platform in platforms {
+        for (folder, library) in fmi3_binaries(root, platform, host, &fmi3_library(fmu)) {
+            let name = format!("binaries/{folder}/{id}.{}", platform.extension);
+            entries.push((name, read(&library)?));
+        }
+    }
+    entries.push(("documentation/index.html".into(), documentation(root, fmu)?));
+    let path = dist.join(format!("{id}.fmu"));
+    write_archive(root, &path, entries)?;
+    Ok(path)
+}
+
+/// The documentation page of an FMU, with the table of its variables.
+fn documentation(root: &Path, fmu: &Fmu) -> Result<Vec<u8>, String> {
+    let template = std::fs::read_to_string(root.join(fmu.documentation))
+        .map_err(|e| format!("{}: {e}", fmu.documentation))?;
+    let id = fmu.info.identifier;
+    let page = crate::documentation::page(id, &template, &variables_table(fmu.info));
+    Ok(page.into_bytes())
+}
+
+fn package(
+    root: &Path,
+    fmu: &Fmu,
+    platforms: &[&Platform],
+    host: &Platform,
+    dist: &Path,
+) -> Result<PathBuf, String> {
+    let id = fmu.info.identifier;
+    let mut entries: Vec<(String, Vec<u8>)> = vec![(
+        "modelDescription.xml".into(),
+        fmi2::model_description(fmu.info).into_bytes(),
+    )];
+    for platform in platforms {
+        let library = read(&built_library(root, platform, host, id))?;
+        for name in platform.fmi2_libraries(id) {
+            entries.push((name, library.clone()));
+        }
+    }
+    entries.push(("documentation/index.html".into(), documentation(root, fmu)?));
+    let path = dist.join(format!("{id}.fmu"));
+    write_archive(root, &path, entries)?;
     Ok(path)
 }
 

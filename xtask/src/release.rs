@@ -192,10 +192,17 @@ pub fn reproduce(root: &Path) -> Result<(), String> {
     println!("building the host's archives in {}", here.display());
     package::dist_into(root, package::Platforms::Host, &here)?;
     wheel_into(root, &here)?;
-    let mut names: Vec<String> = std::fs::read_dir(&here)
-        .map_err(|e| format!("{}: {e}", here.display()))?
-        .filter_map(|e| e.ok()?.file_name().into_string().ok())
-        .collect();
+    // The files of the build, and those of its fmi3/ folder as fmi3/<name>.
+    let files_in = |folder: &Path, prefix: &str| -> Result<Vec<String>, String> {
+        Ok(std::fs::read_dir(folder)
+            .map_err(|e| format!("{}: {e}", folder.display()))?
+            .filter_map(|e| e.ok())
+            .filter(|e| e.path().is_file())
+            .filter_map(|e| Some(format!("{prefix}{}", e.file_name().into_string().ok()?)))
+            .collect())
+    };
+    let mut names = files_in(&here, "")?;
+    names.extend(files_in(&here.join("fmi3"), "fmi3/")?);
     names.sort();
     let mut differ = Vec::new();
     for name in &names {

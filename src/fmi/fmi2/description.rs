@@ -2,8 +2,8 @@
 //! variables, units and metadata, version-neutral in [`crate::fmi`]).
 
 use crate::fmi::log::Severity;
-use crate::fmi::units::{unit, UNITS};
-use crate::fmi::{Causality, ModelInfo, Start, Variability, Variable};
+use crate::fmi::units::unit;
+use crate::fmi::{structure, Causality, ModelInfo, Start, Variability, Variable};
 use crate::xml::{Attributes, XmlWriter};
 
 /// The description of the model of `info`, with its GUID.
@@ -48,7 +48,7 @@ pub(crate) fn xml_with_guid(info: &ModelInfo, guid: &str) -> String {
             .with("canRunAsynchronuously", false)
     };
     x.empty("CoSimulation", interface(info, cs));
-    write_units(info, &mut x);
+    crate::fmi::units::write_definitions(info, &mut x);
     x.start("LogCategories", Attributes::new());
     for severity in Severity::ALL {
         x.empty(
@@ -98,119 +98,31 @@ fn interface(info: &ModelInfo, own: impl FnOnce(Attributes) -> Attributes) -> At
         )
 }
 
-fn write_units(info: &ModelInfo, x: &mut XmlWriter) {
-    x.start("UnitDefinitions", Attributes::new());
-    for u in UNITS
-        .iter()
-        .filter(|u| info.variables.iter().any(|v| v.unit == u.name))
-    {
-        x.start("Unit", Attributes::new().with("name", u.name));
-        let exponents = u
-            .base
-            .iter()
-            .fold(Attributes::new(), |a, (b, e)| a.with(b, e));
-        x.empty(
-            "BaseUnit",
-            exponents.with_some("factor", (u.factor != 1.0).then_some(u.factor)),
-        );
-        if let Some((name, factor)) = u.display {
-            x.empty(
-                "DisplayUnit",
-                Attributes::new().with("name", name).with("factor", factor),
-            );
-        }
-        x.end();
-    }
-    x.end();
-}
-
-/// The indices (value reference + 1) of the variables `names`, as a dependencies list.
-fn indices(info: &ModelInfo, names: &[&str]) -> String {
-    let index = |name: &&str| {
-        let (vr, _) = info
-            .variable(name)
-            .expect("a dependency names an existing variable");
-        (vr + 1).to_string()
-    };
-    names.iter().map(index).collect::<Vec<_>>().join(" ")
-}
-
-/// The dependencies of an output (sorted indices, as the standard asks): the inputs it
-/// declares and, in a Model Exchange FMU, for a continuous output the continuous states
-/// (every one: exact where it matters, the inputs that can close an algebraic loop).
-fn output_dependencies(info: &ModelInfo, v: &Variable) -> String {
-    if !info.model_exchange {
-        return indices(info, v.depends_on);
-    }
-    let mut indices: Vec<usize> = (v.depends_on.iter())
-        .map(|name| {
-            info.variable(name)
-                .expect("a dependency names an existing variable")
-                .0
-        })
-        .collect();
-    if v.variability == Variability::Continuous {
-        indices.extend(info.continuous_states().iter().map(|&(s, _)| s));
-    }
-    indices.sort_unstable();
-    indices.dedup();
-    let indices: Vec<String> = indices.iter().map(|i| (i + 1).to_string()).collect();
+/// Value references as FMI 2.0's list of indices (value reference + 1).
+fn indices(references: &[usize]) -> String {
+    let indices: Vec<String> = references.iter().map(|i| (i + 1).to_string()).collect();
     indices.join(" ")
 }
 
 fn write_structure(info: &ModelInfo, x: &mut XmlWriter) {
-    let exact = info.dependencies.map(|f| f()).unwrap_or_default();
-    let exact_dependencies = |vr: usize| {
-        (exact.iter().find(|(unknown, _)| *unknown == vr)).map(|(_, on)| {
-            let indices: Vec<String> = on.iter().map(|k| (k + 1).to_string()).collect();
-            indices.join(" ")
-        })
-    };
     x.start("ModelStructure", Attributes::new());
     x.start("Outputs", Attributes::new());
-    for (i, v) in info
-        .variables
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Output)
-    {
-        let dependencies = exact_dependencies(i).unwrap_or_else(|| output_dependencies(info, v));
-        unknown(x, i, Some(dependencies));
+    for (vr, on) in structure::outputs(info) {
+        unknown(x, vr, Some(indices(&on)));
     }
     x.end();
     if !info.continuous_states().is_empty() {
         // Without exact dependencies, no attribute: each derivative may depend on every
         // state and input.
         x.start("Derivatives", Attributes::new());
-        for &(_, d) in info.continuous_states() {
-            unknown(x, d, exact_dependencies(d));
+        for (vr, on) in structure::derivatives(info) {
+            unknown(x, vr, on.as_deref().map(indices));
         }
         x.end();
     }
     x.start("InitialUnknowns", Attributes::new());
-    // Outputs and calculated parameters are computed at initialization from the knowns
-    // of initialization mode (FMI 2.0 section 2.2.8): the inputs and the variables with
-    // initial="exact", here every parameter; so are the continuous states and their
-    // derivatives (Model Exchange). Each depends on all of them unless it says which
-    // (`initially_depends_on`).
-    let knowns: Vec<String> = (info.variables.iter().enumerate())
-        .filter(|(_, v)| matches!(v.causality, Causality::Input | Causality::Parameter))
-        .map(|(i, _)| (i + 1).to_string())
-        .collect();
-    let all_knowns = knowns.join(" ");
-    let computed = |(i, v): &(usize, &Variable)| {
-        matches!(
-            v.causality,
-            Causality::Output | Causality::CalculatedParameter
-        ) || info.is_state(*i)
-            || info.is_derivative(*i)
-    };
-    for (i, v) in info.variables.iter().enumerate().filter(computed) {
-        let dependencies = match v.initially_depends_on {
-            None => all_knowns.clone(),
-            Some(names) => indices(info, names),
-        };
-        unknown(x, i, Some(dependencies));
+    for (vr, on) in structure::initial_unknowns(info) {
+        unknown(x, vr, Some(indices(&on)));
     }
     x.end();
     x.end();

@@ -6,7 +6,7 @@ use std::collections::BTreeMap;
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
-use flightfmu::fmi::{fmi2, ModelInfo};
+use flightfmu::fmi::ModelInfo;
 
 use super::check::Checked;
 
@@ -25,7 +25,11 @@ fn description_in(fmu: &Path) -> Result<String, String> {
     Ok(xml)
 }
 
-pub(super) fn write_ssp(system: &Checked, dist: &Path) -> Result<PathBuf, String> {
+pub(super) fn write_ssp(
+    system: &Checked,
+    dist: &Path,
+    description: fn(&ModelInfo) -> String,
+) -> Result<PathBuf, String> {
     let path = dist.join(format!("{}.ssp", system.system.name));
     let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
@@ -35,7 +39,7 @@ pub(super) fn write_ssp(system: &Checked, dist: &Path) -> Result<PathBuf, String
     // the others, with their files in its resources/.
     let mut shared: BTreeMap<String, &ModelInfo> = BTreeMap::new();
     for (c, info) in system.system.components.iter().zip(&system.models) {
-        let fmu = built_fmu(dist, info)?;
+        let fmu = built_fmu(dist, info, description)?;
         let files: Vec<(&str, &str)> = (system.system.files.iter())
             .filter(|f| f.component == c.name)
             .map(|f| (f.name.as_str(), f.text.as_str()))
@@ -47,7 +51,7 @@ pub(super) fn write_ssp(system: &Checked, dist: &Path) -> Result<PathBuf, String
         }
     }
     for (source, info) in shared {
-        let fmu = built_fmu(dist, info)?;
+        let fmu = built_fmu(dist, info, description)?;
         entries.push((
             source,
             std::fs::read(&fmu).map_err(|e| format!("{}: {e}", fmu.display()))?,
@@ -68,9 +72,13 @@ fn options(dist: &Path) -> zip::write::SimpleFileOptions {
 }
 
 /// `dist/<Id>.fmu`, made sure to be the FMU of this build.
-fn built_fmu(dist: &Path, info: &ModelInfo) -> Result<PathBuf, String> {
+fn built_fmu(
+    dist: &Path,
+    info: &ModelInfo,
+    description: fn(&ModelInfo) -> String,
+) -> Result<PathBuf, String> {
     let fmu = dist.join(format!("{}.fmu", info.identifier));
-    if description_in(&fmu)? != fmi2::model_description(info) {
+    if description_in(&fmu)? != description(info) {
         return Err(format!(
             "{}: its modelDescription.xml is not the one of this build; rebuild with `cargo xtask dist`",
             fmu.display()

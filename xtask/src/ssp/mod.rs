@@ -32,13 +32,18 @@ mod systems;
 
 use std::path::{Path, PathBuf};
 
-/// Writes `dist/<System>.ssp` for every system, from the FMUs already in `dist`.
-pub fn dist(dist: &Path) -> Result<Vec<PathBuf>, String> {
+/// Writes `dist/<System>.ssp` for every system, from the FMUs already in `dist` (FMI 2.0's
+/// in `dist/`, FMI 3.0's in `dist/fmi3/`: `description` is the version's writer, that each
+/// FMU's description is checked against).
+pub fn dist(
+    dist: &Path,
+    description: fn(&flightfmu::fmi::ModelInfo) -> String,
+) -> Result<Vec<PathBuf>, String> {
     let systems = systems::systems();
     let checked: Vec<check::Checked> =
         systems.iter().map(check::check).collect::<Result<_, _>>()?;
     checked
         .iter()
-        .map(|c| archive::write_ssp(c, dist))
+        .map(|c| archive::write_ssp(c, dist, description))
         .collect()
 }

@@ -1,0 +1,4 @@
+//! F16.fmu of FMI 3.0: the 75 fmi3 functions for the model of the FMI 2.0 F16.fmu, and
+//! nothing else.
+#![allow(non_snake_case)] // the library is named after the model identifier, F16
+flightfmu::export_fmu3!(flightfmu::models::f16::F16);
