@@ -161,14 +161,18 @@ struct Fmu3 {
     dir: PathBuf,
     xml: String,
     token: String,
-    info: &'static ModelInfo,
 }
 
 impl Fmu3 {
     fn load(info: &'static ModelInfo) -> Fmu3 {
         let id = info.identifier;
         let mut zip = zip::ZipArchive::new(std::fs::File::open(archive(id)).unwrap()).unwrap();
-        let dir = std::env::temp_dir().join(format!("flightfmu-fmi3-{}-{id}", std::process::id()));
+        // A folder of its own for every load: the tests run in parallel, and a library file
+        // written over while another test has it loaded would crash that test.
+        static LOADS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+        let n = LOADS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let dir =
+            std::env::temp_dir().join(format!("flightfmu-fmi3-{}-{id}-{n}", std::process::id()));
         let _ = std::fs::remove_dir_all(&dir);
         for i in 0..zip.len() {
             let mut entry = zip.by_index(i).unwrap();
@@ -193,7 +197,6 @@ impl Fmu3 {
             dir,
             xml,
             token,
-            info,
         }
     }
 
@@ -295,6 +298,12 @@ struct Instance<'a> {
     c: fmi3Instance,
     messages: Box<Mutex<Vec<String>>>,
     time: f64,
+}
+
+impl Drop for Fmu3 {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.dir);
+    }
 }
 
 impl Drop for Instance<'_> {
@@ -625,6 +634,14 @@ fn the_plants_adjoint_derivative_is_the_transposed_directional_one() {
         let id = fmu.info.identifier;
         let f = Fmu3::load(fmu.info);
         let mut i = f.instantiate(false).unwrap();
+        // A breeze along all three axes, as tests/ductedfan_fmu.rs flies it: at rest, with an
+        // air velocity component of 0, the ducted fan's body drag |u|^1.3 has partials that
+        // are not all finite.
+        for (wind, v) in [("wind_n", -2.0), ("wind_e", 1.5), ("wind_d", 0.7)] {
+            if let Some((vr, _)) = fmu.info.variable(wind) {
+                assert_eq!(i.set(vr as u32, v), fmi3OK, "{id}: {}", i.last_message());
+            }
+        }
         i.initialize();
         i.step(fmu.info.step_size);
         let states = fmu.info.continuous_states();
