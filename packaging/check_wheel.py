@@ -53,6 +53,17 @@ def main() -> int:
     print(f"ok  flightfmu fmus: {len(listing.splitlines())} archives, e.g.\n    " +
           "\n    ".join(listing.splitlines()[:2]))
 
+    from fmpy import read_model_description, simulate_fmu
+
+    fmi3 = os.path.join(os.path.dirname(flightfmu.__file__), "bundled", "fmi3")
+    for name in ("F16", "DuctedFan", "FixedWingGuidance", "FixedWingAutopilot", "Sensors", "Wind", "VtolGuidance",
+                 "VtolAttitude"):
+        path = os.path.join(fmi3, f"{name}.fmu")
+        if not os.path.exists(path) or read_model_description(path).fmiVersion != "3.0":
+            sys.exit(f"FAILED: the wheel has no FMI 3.0 {name}.fmu in {fmi3}")
+    wind = simulate_fmu(os.path.join(fmi3, "Wind.fmu"), stop_time=1.0)
+    print(f"ok  the FMI 3.0 archives in bundled/fmi3: 8 FMUs, fmpy simulated Wind.fmu to t = {wind['time'][-1]}")
+
     sh("flightfmu", "run", "F16PaperPath", "--quiet", "--out", "F16PaperPath.csv")
     if open("F16PaperPath.csv", "rb").read() != open(args.reference, "rb").read():
         sys.exit("FAILED: flightfmu run F16PaperPath differs from the repository runner's result")

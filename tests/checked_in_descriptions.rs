@@ -1,5 +1,6 @@
 //! `modelDescription/<id>.xml` is each FMU's model description exactly as the build writes it
-//! into `dist/<id>.fmu`, so that every change to an interface shows in review. After changing
+//! into `dist/<id>.fmu`, and `modelDescription/fmi3/<id>.xml` the FMI 3.0 one of
+//! `dist/fmi3/<id>.fmu`, so that every change to an interface shows in review. After changing
 //! a variable, `cargo xtask descriptions` rewrites them.
 
 mod common;
@@ -17,7 +18,12 @@ fn identifiers() -> Vec<&'static str> {
 }
 
 fn archived(identifier: &str) -> String {
-    let file = std::fs::File::open(common::dist_fmu(identifier)).unwrap();
+    archived_in(&common::dist_fmu(identifier))
+}
+
+fn archived_in(archive: &Path) -> String {
+    let file = std::fs::File::open(archive)
+        .unwrap_or_else(|e| panic!("{}: {e}: run `cargo xtask dist`", archive.display()));
     let mut archive = zip::ZipArchive::new(file).unwrap();
     let mut xml = String::new();
     archive
@@ -30,12 +36,22 @@ fn archived(identifier: &str) -> String {
 
 #[test]
 fn every_checked_in_description_is_the_archives_own() {
-    let folder = Path::new(env!("CARGO_MANIFEST_DIR")).join("modelDescription");
-    for id in identifiers() {
-        let path = folder.join(format!("{id}.xml"));
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let fmi2 = identifiers().into_iter().map(|id| {
+        let path = root.join("modelDescription").join(format!("{id}.xml"));
+        (id, path, archived(id))
+    });
+    let fmi3 = identifiers().into_iter().map(|id| {
+        let path = root.join("modelDescription/fmi3").join(format!("{id}.xml"));
+        (
+            id,
+            path,
+            archived_in(&root.join("dist/fmi3").join(format!("{id}.fmu"))),
+        )
+    });
+    for (id, path, built) in fmi2.chain(fmi3) {
         let checked_in = std::fs::read_to_string(&path)
             .unwrap_or_else(|e| panic!("{}: {e}: {REGENERATE}", path.display()));
-        let built = archived(id);
         if checked_in != built {
             let line = checked_in
                 .lines()
@@ -43,7 +59,7 @@ fn every_checked_in_description_is_the_archives_own() {
                 .position(|(a, b)| a != b)
                 .unwrap_or_else(|| checked_in.lines().count().min(built.lines().count()));
             panic!(
-                "{} differs from dist/{id}.fmu from line {}:\n  checked in: {}\n  built:      {}\n{REGENERATE}",
+                "{} differs from the build's {id}.fmu from line {}:\n  checked in: {}\n  built:      {}\n{REGENERATE}",
                 path.display(),
                 line + 1,
                 checked_in.lines().nth(line).unwrap_or("(end of file)"),
@@ -57,8 +73,19 @@ fn every_checked_in_description_is_the_archives_own() {
 fn nothing_else_is_checked_in_as_a_description() {
     let known = identifiers();
     let folder = Path::new(env!("CARGO_MANIFEST_DIR")).join("modelDescription");
+    for entry in std::fs::read_dir(folder.join("fmi3")).unwrap() {
+        let name = entry.unwrap().file_name().into_string().unwrap();
+        let model = name.strip_suffix(".xml");
+        assert!(
+            model.is_some_and(|m| known.contains(&m)),
+            "modelDescription/fmi3/{name}: no FMU of that name"
+        );
+    }
     for entry in std::fs::read_dir(&folder).unwrap() {
         let name = entry.unwrap().file_name().into_string().unwrap();
+        if name == "fmi3" {
+            continue;
+        }
         let model = name
             .strip_suffix(".xml")
             .or_else(|| name.strip_suffix("_ref.csv"))

@@ -19,12 +19,16 @@ pub fn descriptions(root: &Path) -> Result<(), String> {
     package::dist(root)?;
     let folder = root.join(FOLDER);
     std::fs::create_dir_all(&folder).map_err(|e| format!("{}: {e}", folder.display()))?;
-    for fmu in FMUS {
-        let id = fmu.info.identifier;
-        let xml = archived_description(&root.join("dist").join(format!("{id}.fmu")))?;
-        let path = folder.join(format!("{id}.xml"));
-        std::fs::write(&path, xml).map_err(|e| format!("{}: {e}", path.display()))?;
-        println!("wrote {}", path.display());
+    // FMI 2.0's in modelDescription/, FMI 3.0's in modelDescription/fmi3/.
+    for (dist, folder) in [("dist", folder.clone()), ("dist/fmi3", folder.join("fmi3"))] {
+        std::fs::create_dir_all(&folder).map_err(|e| format!("{}: {e}", folder.display()))?;
+        for fmu in FMUS {
+            let id = fmu.info.identifier;
+            let xml = archived_description(&root.join(dist).join(format!("{id}.fmu")))?;
+            let path = folder.join(format!("{id}.xml"));
+            std::fs::write(&path, xml).map_err(|e| format!("{}: {e}", path.display()))?;
+            println!("wrote {}", path.display());
+        }
     }
     Ok(())
 }
