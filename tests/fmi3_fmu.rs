@@ -353,7 +353,7 @@ impl Instance<'_> {
     }
     fn step(&mut self, h: f64) {
         let f: DoStep = self.fmu.sym("fmi3DoStep");
-        let (mut event, mut end, mut early, mut last) = (9u8, 9u8, 9u8, f64::NAN);
+        let (mut event, mut end, mut early, mut last) = (true, true, true, f64::NAN);
         let s = unsafe {
             f(
                 self.c, self.time, h, 1, &mut event, &mut end, &mut early, &mut last,
@@ -367,7 +367,7 @@ impl Instance<'_> {
             self.last_message()
         );
         self.time += h;
-        assert_eq!((event, end, early), (0, 0, 0));
+        assert_eq!((event, end, early), (false, false, false));
         assert!(
             (last - self.time).abs() < 1e-12,
             "lastSuccessfulTime {last}"
@@ -483,11 +483,11 @@ fn the_model_exchange_fmus_give_the_derivatives_of_their_fmi2_twins_and_integrat
         assert_eq!(unsafe { events(i3.c, &mut ni) }, fmi3OK);
         assert_eq!(ni, 0);
         let update: Update = f3.sym("fmi3UpdateDiscreteStates");
-        let mut flags = [9u8; 5];
+        let mut flags = [true; 5];
         let mut next = f64::NAN;
         let [a, b, c, d, e] = &mut flags;
         assert_eq!(unsafe { update(i3.c, a, b, c, d, e, &mut next) }, fmi3OK);
-        assert_eq!(flags, [0; 5]);
+        assert_eq!(flags, [false; 5]);
         assert_eq!(i3.call0("fmi3EnterContinuousTimeMode"), fmi3OK);
         i2.start_continuous_time();
         let x = i3.states("fmi3GetContinuousStates", n);
@@ -510,9 +510,9 @@ fn the_model_exchange_fmus_give_the_derivatives_of_their_fmi2_twins_and_integrat
             "{}",
             i3.last_message()
         );
-        let (mut enter, mut end) = (9u8, 9u8);
+        let (mut enter, mut end) = (true, true);
         assert_eq!(unsafe { completed(i3.c, 1, &mut enter, &mut end) }, fmi3OK);
-        assert_eq!((enter, end), (0, 0));
+        assert_eq!((enter, end), (false, false));
         assert_eq!(i3.states("fmi3GetContinuousStates", n), x1);
         let (s, y) = i3.get(&real_outputs(fmu.info));
         assert_eq!(s, fmi3OK, "{id}: {}", i3.last_message());
@@ -561,6 +561,32 @@ fn a_co_simulation_only_fmu_refuses_model_exchange_and_none_has_scheduled_execut
             messages[0].contains("not Scheduled Execution"),
             "{messages:?}"
         );
+        // Without a logger the instance works, silently.
+        let cs: InstantiateCs = f.sym("fmi3InstantiateCoSimulation");
+        let none = std::ptr::null();
+        let c = unsafe {
+            cs(
+                name.as_ptr(),
+                token.as_ptr(),
+                none,
+                0,
+                0,
+                0,
+                0,
+                none,
+                0,
+                std::ptr::null_mut(),
+                None,
+                None,
+            )
+        };
+        assert!(
+            !c.is_null(),
+            "{}: no instance without a logger",
+            fmu.info.identifier
+        );
+        let free: Free = f.sym("fmi3FreeInstance");
+        unsafe { free(c) };
         let wrong = f.instantiate_with(false, "{00000000-0000-0000-0000-000000000000}");
         assert!(wrong.err().unwrap()[0].contains("does not match"));
     }
@@ -584,14 +610,14 @@ fn what_an_fmu_lacks_is_refused_with_its_reason_and_calls_out_of_order_too() {
         fmi3OK
     );
     let clock: GetClock = f.sym("fmi3GetClock");
-    let mut tick = 0u8;
+    let mut tick = false;
     assert_eq!(unsafe { clock(i.c, &0, 1, &mut tick) }, fmi3Error);
     assert!(i.last_message().contains("no clocks"));
     assert_eq!(i.call0("fmi3EnterConfigurationMode"), fmi3Error);
     assert!(i.last_message().contains("no structural parameters"));
     assert_eq!(i.call0("fmi3EnterStepMode"), fmi3Error);
     let step: DoStep = f.sym("fmi3DoStep");
-    let (mut a, mut b, mut c, mut t) = (0u8, 0u8, 0u8, 0.0);
+    let (mut a, mut b, mut c, mut t) = (false, false, false, 0.0);
     assert_eq!(
         unsafe { step(i.c, 0.0, 0.01, 1, &mut a, &mut b, &mut c, &mut t) },
         fmi3Error
@@ -616,12 +642,14 @@ fn what_an_fmu_lacks_is_refused_with_its_reason_and_calls_out_of_order_too() {
         fmi3Error,
         "time cannot be set"
     );
-    let count: Count = f.sym("fmi3GetNumberOfContinuousStates");
-    let mut n = 0;
-    assert_eq!(
-        unsafe { count(i.c, &mut n) },
-        fmi3Error,
-        "a Model Exchange function"
+    let states: States = f.sym("fmi3GetContinuousStates");
+    let mut x = [0.0; 1];
+    assert_eq!(unsafe { states(i.c, x.as_mut_ptr(), 1) }, fmi3Error);
+    assert!(
+        i.last_message()
+            .contains("a function of ModelExchange only"),
+        "{}",
+        i.last_message()
     );
 }
 

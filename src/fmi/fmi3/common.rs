@@ -125,11 +125,7 @@ unsafe fn c_str<'a>(p: fmi3String) -> Option<&'a str> {
 }
 
 pub(super) fn flag(b: bool) -> fmi3Boolean {
-    if b {
-        fmi3True
-    } else {
-        fmi3False
-    }
+    b
 }
 
 pub fn get_version() -> *const c_char {
@@ -150,13 +146,10 @@ pub unsafe fn instantiate<M: Model>(
     log_message: fmi3LogMessageCallback,
 ) -> fmi3Instance {
     let result = catch_unwind(AssertUnwindSafe(|| {
-        // Every error is reported through the importer's logger: without it nothing could
-        // say why, so no instance.
-        if log_message.is_none() {
-            return std::ptr::null_mut();
-        }
+        // Without a logMessage callback (FMI 3.0 allows NULL) the instance works and logs
+        // nothing: every error is still its status.
         let name = c_str(instance_name).unwrap_or("");
-        let log = logger::log(log_message, environment, name, logging_on != fmi3False);
+        let log = logger::log(log_message, environment, name, logging_on);
         let refuse = |message: String| {
             log.message(Severity::Error, &format!("{function}: {message}"));
             std::ptr::null_mut()
@@ -212,7 +205,7 @@ pub unsafe fn instantiate_scheduled_execution<M: Model>(
 ) -> fmi3Instance {
     let _ = catch_unwind(AssertUnwindSafe(|| {
         let name = c_str(instance_name).unwrap_or("");
-        let log = logger::log(log_message, environment, name, logging_on != fmi3False);
+        let log = logger::log(log_message, environment, name, logging_on);
         log.message(
             Severity::Error,
             &format!(
@@ -256,7 +249,7 @@ pub unsafe fn set_debug_logging<M: Model>(
                 None => return Err(i.refuse(F, "a category is NULL or not UTF-8")),
             }
         }
-        done(i.set_debug_logging(logging_on != fmi3False, &names))
+        done(i.set_debug_logging(logging_on, &names))
     })
 }
 
@@ -269,7 +262,7 @@ pub unsafe fn enter_initialization_mode<M: Model>(
     stop_time: fmi3Float64,
 ) -> fmi3Status {
     with_instance::<M>(c, "fmi3EnterInitializationMode", |i| {
-        let stop = (stop_time_defined != fmi3False).then_some(stop_time);
+        let stop = stop_time_defined.then_some(stop_time);
         done(i.enter_initialization_mode(start_time, stop))
     })
 }

@@ -413,7 +413,7 @@ macro_rules! export_fmu3 {
                 n_values: usize,
             ) -> fmi3Status {
                 fmi3::set::<M, _>(c, "fmi3SetBoolean", vr, nvr, values, n_values, |v| {
-                    Ok(Value::Boolean(v != fmi3False))
+                    Ok(Value::Boolean(v))
                 })
             }
             #[no_mangle]

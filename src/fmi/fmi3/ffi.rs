@@ -1,9 +1,8 @@
 //! The C types of the FMI 3.0 API (`fmi3PlatformTypes.h`, `fmi3FunctionTypes.h`), written out
 //! by hand as FMI 2.0's are (`fmi2/ffi.rs`): only the ones the 75 functions use.
-//!
-//! `fmi3Boolean` is C's `bool`; it is taken here as a byte (same size and passing on every
-//! platform) so that a value other than 0 or 1 coming from C is never an invalid Rust `bool`:
-//! any non-zero byte is true.
+//! `tests/ffi_matches_fmi_sys.rs` checks every exported function against `fmi-sys`'s bindgen
+//! output of the official headers. `fmi3Boolean` is C's `bool`, Rust's `bool`: the same type
+//! (a C `bool` holds 0 or 1 only).
 #![allow(non_camel_case_types, non_upper_case_globals, non_snake_case)]
 
 use std::ffi::{c_char, c_uint, c_void};
@@ -22,15 +21,15 @@ pub type fmi3Int32 = i32;
 pub type fmi3UInt32 = u32;
 pub type fmi3Int64 = i64;
 pub type fmi3UInt64 = u64;
-pub type fmi3Boolean = u8;
+pub type fmi3Boolean = bool;
 pub type fmi3Char = c_char;
 pub type fmi3String = *const fmi3Char;
 pub type fmi3Byte = u8;
 pub type fmi3Binary = *const fmi3Byte;
-pub type fmi3Clock = u8;
+pub type fmi3Clock = bool;
 
-pub const fmi3True: fmi3Boolean = 1;
-pub const fmi3False: fmi3Boolean = 0;
+pub const fmi3True: fmi3Boolean = true;
+pub const fmi3False: fmi3Boolean = false;
 
 /// `fmi3Status`, an enum in C: passed as its integer value, as FMI 2.0's.
 pub type fmi3Status = c_uint;

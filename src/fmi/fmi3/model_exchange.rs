@@ -6,7 +6,7 @@
 
 use super::common::{done, flag, null, slice, slice_mut, with_instance};
 use super::ffi::*;
-use super::instance::{ErrorStatus, Instance, Interface};
+use super::instance::{ErrorStatus, Instance};
 use crate::fmi::model::Model;
 
 pub unsafe fn enter_continuous_time_mode<M: Model>(c: fmi3Instance) -> fmi3Status {
@@ -181,7 +181,8 @@ pub unsafe fn get_nominals_of_continuous_states<M: Model>(
     )
 }
 
-/// fmi3GetNumberOfEventIndicators and fmi3GetNumberOfContinuousStates (Model Exchange).
+/// fmi3GetNumberOfEventIndicators and fmi3GetNumberOfContinuousStates: the model's numbers,
+/// answered whatever the interface (they describe the FMU, and change nothing).
 unsafe fn count<M: Model>(
     c: fmi3Instance,
     function: &'static str,
@@ -189,7 +190,6 @@ unsafe fn count<M: Model>(
     value: impl FnOnce(&Instance<M>) -> usize,
 ) -> fmi3Status {
     with_instance::<M>(c, function, |i| {
-        i.expect_interface(function, Interface::ModelExchange)?;
         let Some(out) = out.as_mut() else {
             return Err(null(i, function, "the count"));
         };
