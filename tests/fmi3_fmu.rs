@@ -242,8 +242,8 @@ impl Fmu3 {
                     name.as_ptr(),
                     token.as_ptr(),
                     resources.as_ptr(),
-                    0,
-                    1,
+                    false,
+                    true,
                     env,
                     Some(logger),
                 )
@@ -254,10 +254,10 @@ impl Fmu3 {
                     name.as_ptr(),
                     token.as_ptr(),
                     resources.as_ptr(),
-                    0,
-                    1,
-                    0,
-                    0,
+                    false,
+                    true,
+                    false,
+                    false,
                     none,
                     0,
                     env,
@@ -329,7 +329,7 @@ impl Instance<'_> {
     fn initialize(&mut self) {
         let enter: EnterInit = self.fmu.sym("fmi3EnterInitializationMode");
         assert_eq!(
-            unsafe { enter(self.c, 0, 0.0, 0.0, 1, 100.0) },
+            unsafe { enter(self.c, false, 0.0, 0.0, true, 100.0) },
             fmi3OK,
             "{}",
             self.last_message()
@@ -356,7 +356,7 @@ impl Instance<'_> {
         let (mut event, mut end, mut early, mut last) = (true, true, true, f64::NAN);
         let s = unsafe {
             f(
-                self.c, self.time, h, 1, &mut event, &mut end, &mut early, &mut last,
+                self.c, self.time, h, true, &mut event, &mut end, &mut early, &mut last,
             )
         };
         assert_eq!(
@@ -511,7 +511,10 @@ fn the_model_exchange_fmus_give_the_derivatives_of_their_fmi2_twins_and_integrat
             i3.last_message()
         );
         let (mut enter, mut end) = (true, true);
-        assert_eq!(unsafe { completed(i3.c, 1, &mut enter, &mut end) }, fmi3OK);
+        assert_eq!(
+            unsafe { completed(i3.c, true, &mut enter, &mut end) },
+            fmi3OK
+        );
         assert_eq!((enter, end), (false, false));
         assert_eq!(i3.states("fmi3GetContinuousStates", n), x1);
         let (s, y) = i3.get(&real_outputs(fmu.info));
@@ -546,8 +549,8 @@ fn a_co_simulation_only_fmu_refuses_model_exchange_and_none_has_scheduled_execut
                 name.as_ptr(),
                 token.as_ptr(),
                 std::ptr::null(),
-                0,
-                0,
+                false,
+                false,
                 env,
                 Some(logger),
                 None,
@@ -563,17 +566,16 @@ fn a_co_simulation_only_fmu_refuses_model_exchange_and_none_has_scheduled_execut
         );
         // Without a logger the instance works, silently.
         let cs: InstantiateCs = f.sym("fmi3InstantiateCoSimulation");
-        let none = std::ptr::null();
         let c = unsafe {
             cs(
                 name.as_ptr(),
                 token.as_ptr(),
-                none,
-                0,
-                0,
-                0,
-                0,
-                none,
+                std::ptr::null(),
+                false,
+                false,
+                false,
+                false,
+                std::ptr::null(),
                 0,
                 std::ptr::null_mut(),
                 None,
@@ -619,7 +621,7 @@ fn what_an_fmu_lacks_is_refused_with_its_reason_and_calls_out_of_order_too() {
     let step: DoStep = f.sym("fmi3DoStep");
     let (mut a, mut b, mut c, mut t) = (false, false, false, 0.0);
     assert_eq!(
-        unsafe { step(i.c, 0.0, 0.01, 1, &mut a, &mut b, &mut c, &mut t) },
+        unsafe { step(i.c, 0.0, 0.01, true, &mut a, &mut b, &mut c, &mut t) },
         fmi3Error
     );
     assert!(
