@@ -350,10 +350,13 @@ fn the_windows_libraries_need_no_dll_beyond_windows_own() {
             || dll.starts_with("api-ms-win-")
     };
     let win64 = PLATFORMS.iter().find(|p| p.folder == "win64").unwrap();
-    for fmu in FMUS {
+    let libraries = FMUS.iter().flat_map(|fmu| {
         let id = fmu.info.identifier;
-        let name = win64.library(id);
-        let (_, bytes) = binaries(id).into_iter().find(|(n, _)| *n == name).unwrap();
+        let fmi3 = format!("binaries/x86_64-windows/{id}.dll");
+        [(binaries(id), win64.library(id)), (fmi3_binaries(id), fmi3)]
+    });
+    for (archive, name) in libraries {
+        let (_, bytes) = archive.into_iter().find(|(n, _)| *n == name).unwrap();
         let file = object::File::parse(&*bytes).unwrap();
         let dlls: BTreeSet<String> = file
             .imports()
@@ -362,7 +365,7 @@ fn the_windows_libraries_need_no_dll_beyond_windows_own() {
             .collect();
         assert!(
             dlls.iter().all(|d| windows_own(d)),
-            "{id}.fmu: {name} imports {dlls:?}"
+            "{name} imports {dlls:?}"
         );
         assert!(
             dlls.iter().any(|d| d.eq_ignore_ascii_case("kernel32.dll")),
