@@ -5,7 +5,9 @@
 //! The platforms (`flightfmu::fmi::PLATFORMS`): `linux64` (the host's own build), `win64`
 //! (x86_64-pc-windows-gnu, MinGW-w64, its GNU runtime linked in), `aarch64-linux` (FMI 3.0's
 //! name; FMI 2.0 names no ARM Linux) and `darwin64` (one universal binary of x86_64 and arm64:
-//! `macos.rs`). `toolchain.rs` checks that each one's tools are there first.
+//! `macos.rs`; in the FMI 2.0 archive in `aarch64-darwin` too, in the FMI 3.0 one each slice
+//! alone in `x86_64-darwin` and `aarch64-darwin`). `toolchain.rs` checks that each one's tools
+//! are there first.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
