@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FixedWingGuidance" guid="{30764d65-a1ec-e717-719f-cbc2dbad74e6}" description="Fixed-wing flight-path guidance by required acceleration (L1 look-ahead plus path curvature): load factor, bank error and airspeed commands" version="0.2.0" generationTool="flightfmu 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="FixedWingGuidance" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="FixedWingGuidance" guid="{cc715f0b-d93f-9588-7942-35059dddeee9}" description="Fixed-wing flight-path guidance by required acceleration (L1 look-ahead plus path curvature): load factor, bank error and airspeed commands" version="0.2.0" generationTool="flightfmu 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="FixedWingGuidance" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="FixedWingGuidance" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
@@ -149,20 +150,20 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="24" dependencies=""/>
-      <Unknown index="25" dependencies=""/>
+      <Unknown index="24" dependencies="12 13 14 15 16 17 18 19 20 21 22 23"/>
+      <Unknown index="25" dependencies="12 13 14 15 16 17 18 19 20 21 22 23"/>
       <Unknown index="26" dependencies=""/>
-      <Unknown index="27" dependencies=""/>
-      <Unknown index="28" dependencies=""/>
-      <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies=""/>
-      <Unknown index="31" dependencies=""/>
-      <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
+      <Unknown index="27" dependencies="12 13 14"/>
+      <Unknown index="28" dependencies="12 13 14"/>
+      <Unknown index="29" dependencies="12 13 14"/>
+      <Unknown index="30" dependencies="12 13 14"/>
+      <Unknown index="31" dependencies="12 13 14"/>
+      <Unknown index="32" dependencies="12 13 14 15 16 17"/>
+      <Unknown index="33" dependencies="12 13 14 15 16 17"/>
+      <Unknown index="34" dependencies="12 13 14 15 16 17"/>
+      <Unknown index="35" dependencies="12 13 14 15 16 17"/>
+      <Unknown index="36" dependencies="12 13 14 15 16 17"/>
+      <Unknown index="37" dependencies="12 13 14 15 16 17"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>

@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VtolGuidance" guid="{b08879a4-46ba-bbef-a7ef-d16a175a3900}" description="Ducted-fan VTOL flight-path and velocity controller: flies a mission (takeoff, waypoints at a speed, hover, yaw, land, open attitude schedules) known beforehand, commanding pitch, roll, yaw and altitude" version="0.2.0" generationTool="flightfmu 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="VtolGuidance" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="VtolGuidance" guid="{670cb63e-8498-711d-f99b-74d53835d97e}" description="Ducted-fan VTOL flight-path and velocity controller: flies a mission (takeoff, waypoints at a speed, hover, yaw, land, open attitude schedules) known beforehand, commanding pitch, roll, yaw and altitude" version="0.2.0" generationTool="flightfmu 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="VtolGuidance" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="VtolGuidance" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -17,6 +18,9 @@
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="m/s3">
+      <BaseUnit m="1" s="-3"/>
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
@@ -186,23 +190,57 @@
     <ScalarVariable name="vel_e_cmd" valueReference="48" description="Ground velocity command, east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
+    <ScalarVariable name="velocity_cmd_n" valueReference="49" description="The ground velocity command, north, as it follows the position loop (velocity_smoothing, max_accel)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="velocity_cmd_e" valueReference="50" description="The ground velocity command, east" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="velocity_integral_n" valueReference="51" description="Integral of the velocity error times velocity_integral_gain, north (an acceleration)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="velocity_integral_e" valueReference="52" description="Integral of the velocity error times velocity_integral_gain, east" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(velocity_cmd_n)" valueReference="53" description="Rate of velocity_cmd_n" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="50"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(velocity_cmd_e)" valueReference="54" description="Rate of velocity_cmd_e" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="51"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(velocity_integral_n)" valueReference="55" description="Rate of velocity_integral_n" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s3" derivative="52"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(velocity_integral_e)" valueReference="56" description="Rate of velocity_integral_e" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s3" derivative="53"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(h_cmd)" valueReference="57" description="Rate of the altitude command h_cmd" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h" derivative="40"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
+      <Unknown index="37" dependencies="30 31 33 34 36 50 51 52 53"/>
+      <Unknown index="38" dependencies="30 31 33 34 36 50 51 52 53"/>
       <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
+      <Unknown index="40" dependencies="40"/>
+      <Unknown index="41" dependencies="40"/>
       <Unknown index="42" dependencies=""/>
       <Unknown index="43" dependencies=""/>
       <Unknown index="44" dependencies=""/>
       <Unknown index="45" dependencies=""/>
       <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
+      <Unknown index="47" dependencies="30 31"/>
+      <Unknown index="48" dependencies="50"/>
+      <Unknown index="49" dependencies="51"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="54" dependencies="30 31 50 51"/>
+      <Unknown index="55" dependencies="30 31 50 51"/>
+      <Unknown index="56" dependencies="33 50"/>
+      <Unknown index="57" dependencies="34 51"/>
+      <Unknown index="58" dependencies="40"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
       <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
@@ -217,6 +255,15 @@
       <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
       <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
       <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -173,11 +173,9 @@ fn every_archive_carries_one_library_for_each_platform() {
 
 #[test]
 fn every_library_exports_the_functions_of_its_interfaces_and_nothing_else_for_its_architecture() {
-    let model_exchange = FMUS.iter().filter(|f| f.info.model_exchange);
-    assert_eq!(
-        model_exchange.map(|f| f.info.identifier).collect::<Vec<_>>(),
-        ["F16", "DuctedFan", "FixedWingAutopilot", "Sensors", "VtolAttitude"],
-        "the plants and these controllers are Model Exchange FMUs too, the others Co-Simulation only"
+    assert!(
+        FMUS.iter().all(|f| f.info.model_exchange),
+        "every FMU is a Model Exchange FMU too"
     );
     for fmu in FMUS {
         let id = fmu.info.identifier;

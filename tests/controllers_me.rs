@@ -67,6 +67,46 @@ const CASES: &[(&str, &[(&str, f64)], &[(&str, f64)])] = &[
         ],
         &[("vt_true", 155.0), ("psi_true", 0.3), ("q_true", -0.1)],
     ),
+    (
+        "FixedWingGuidance",
+        &[("pos_n", 10.0), ("vel_n", 156.0), ("vt", 156.0)],
+        // ahead of the progress the start found (at 10 m), where the nearest point moves on
+        &[
+            ("pos_n", 20.0),
+            ("pos_e", 15.0),
+            ("h", 8.0),
+            ("vel_e", 3.0),
+            ("vel_d", -2.0),
+            ("alpha", 0.05),
+            ("beta", 0.01),
+            ("phi", 0.1),
+            ("theta", 0.06),
+            ("psi", 0.02),
+        ],
+    ),
+    (
+        // the paper's attitude scenario: its first item, 5 s of open attitude commands at the
+        // altitude it starts at (the altitude profile's climb-rate limit is off in ME)
+        "VtolGuidance",
+        &[("h", 0.0)],
+        &[
+            ("pos_n", 0.5),
+            ("pos_e", -0.3),
+            ("vel_n", 0.2),
+            ("psi", 0.1),
+        ],
+    ),
+    (
+        "Wind",
+        &[
+            ("mean_speed", 3.0),
+            ("gust_start", 0.2),
+            ("gust_length", 2.0),
+            ("gust_amplitude", 5.0),
+            ("gust_down", 1.0),
+        ],
+        &[("airspeed", 150.0), ("altitude", 300.0), ("heading", 0.5)],
+    ),
 ];
 
 #[test]

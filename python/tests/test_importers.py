@@ -25,7 +25,7 @@ FMUS = ["F16", "DuctedFan", "FixedWingGuidance", "FixedWingAutopilot", "Sensors"
         "VtolAttitude"]
 PLANTS = ["F16", "DuctedFan"]
 # the controllers that are also Model Exchange FMUs (docs/model-exchange.md)
-ME_CONTROLLERS = ["FixedWingAutopilot", "VtolAttitude", "Sensors"]
+ME_CONTROLLERS = ["FixedWingAutopilot", "VtolAttitude", "Sensors", "FixedWingGuidance", "VtolGuidance", "Wind"]
 SSPS = ["F16OpenLoop", "F16PaperPath", "DuctedFanPaperAttitude", "DuctedFanMission"]
 SSD = "{http://ssp-standard.org/SSP1/SystemStructureDescription}"
 

@@ -527,8 +527,14 @@ pub(crate) mod checks {
 
     /// The law `C` at the parameters' start values and the inputs `inputs` (names and
     /// values, the others at their start) after initialization.
-    fn initialized<C: Controller>(inputs: &[(&str, f64)]) -> (ControllerFmu<C>, Values) {
+    fn initialized<C: Controller>(
+        strings: &[(&str, &str)],
+        inputs: &[(&str, f64)],
+    ) -> (ControllerFmu<C>, Values) {
         let mut values = Values::start(C::INFO.variables);
+        for &(name, v) in strings {
+            values.set_string(C::INFO.variable(name).expect("a parameter").0 as u32, v);
+        }
         for &(name, v) in inputs {
             values.set_real(C::INFO.variable(name).expect("an input").0 as u32, v);
         }
@@ -549,19 +555,32 @@ pub(crate) mod checks {
         cs_step: f64,
         me_step: f64,
     ) -> f64 {
+        continuous_limit_with::<C>(&[], inputs, then, seconds, cs_step, me_step)
+    }
+
+    /// [`continuous_limit`] with the String parameters `strings` (names and values) set
+    /// first (a mission, a path).
+    pub fn continuous_limit_with<C: Controller>(
+        strings: &[(&str, &str)],
+        inputs: &[(&str, f64)],
+        then: &[(&str, f64)],
+        seconds: f64,
+        cs_step: f64,
+        me_step: f64,
+    ) -> f64 {
         let set = |values: &mut Values| {
             for &(name, v) in then {
                 values.set_real(C::INFO.variable(name).expect("an input").0 as u32, v);
             }
         };
-        let (mut cs, mut cs_values) = initialized::<C>(inputs);
+        let (mut cs, mut cs_values) = initialized::<C>(strings, inputs);
         set(&mut cs_values);
         let n = (seconds / cs_step).round() as usize;
         for k in 0..n {
             cs.do_step(k as f64 * cs_step, cs_step, &mut cs_values)
                 .unwrap();
         }
-        let (mut me, mut values) = initialized::<C>(inputs);
+        let (mut me, mut values) = initialized::<C>(strings, inputs);
         set(&mut values);
         let nx = C::INFO.continuous_states().len();
         let mut x = vec![0.0; nx];
@@ -588,6 +607,7 @@ pub(crate) mod checks {
         me.compute_outputs(seconds, &mut values).unwrap();
         let compared = (C::INFO.variables.iter().enumerate())
             .filter(|(vr, v)| v.causality == crate::fmi::Causality::Output || C::INFO.is_state(*vr))
+            .filter(|(_, v)| matches!(v.start, crate::fmi::Start::Real(_)))
             .map(|(vr, _)| vr as u32);
         let (mut worst, mut at) = (0.0f64, 0);
         for vr in compared {

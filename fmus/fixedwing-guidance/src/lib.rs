@@ -1,3 +1,6 @@
-//! FixedWingGuidance.fmu: the 34 fmi2 functions for the fixed-wing guidance, and nothing else.
+//! FixedWingGuidance.fmu: the 34 fmi2 functions and the 10 of Model Exchange for the fixed-wing guidance, and nothing else.
 #![allow(non_snake_case)] // the library is named after the model identifier
-flightfmu::export_fmu!(flightfmu::models::fixedwing::FixedWingGuidance);
+flightfmu::export_fmu!(
+    flightfmu::models::fixedwing::FixedWingGuidance,
+    model_exchange
+);

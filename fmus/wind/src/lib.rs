@@ -1,3 +1,3 @@
-//! Wind.fmu: the 34 fmi2 functions for the Wind model, and nothing else.
+//! Wind.fmu: the 34 fmi2 functions and the 10 of Model Exchange for the Wind model, and nothing else.
 #![allow(non_snake_case)] // the library is named after the model identifier
-flightfmu::export_fmu!(flightfmu::models::wind::Wind);
+flightfmu::export_fmu!(flightfmu::models::wind::Wind, model_exchange);

@@ -6,6 +6,7 @@
 use nalgebra::{UnitQuaternion, Vector3};
 
 use super::path::{Path, Projection};
+use crate::math::real::Real;
 use crate::variables;
 
 // The gains, declared as the FMU's variables (names, units, defaults).
@@ -34,50 +35,57 @@ variables! {
     }
 }
 
-/// What the aircraft is doing, from its sensors.
+/// What the aircraft is doing, from its sensors (over any [`Real`]: in dual numbers for the
+/// exact derivatives of Model Exchange).
 #[derive(Clone, Copy, Debug)]
-pub struct Aircraft {
-    pub position: Vector3<f64>,
-    pub ground_velocity: Vector3<f64>,
+pub struct Aircraft<T: Real = f64> {
+    pub position: Vector3<T>,
+    pub ground_velocity: Vector3<T>,
     /// Velocity relative to the air, NED.
-    pub air_velocity: Vector3<f64>,
-    pub attitude: UnitQuaternion<f64>,
+    pub air_velocity: Vector3<T>,
+    pub attitude: UnitQuaternion<T>,
 }
 
 #[derive(Clone, Copy, Debug)]
-pub struct Command {
+pub struct Command<T: Real = f64> {
     /// Required acceleration, NED, m/s².
-    pub acceleration: Vector3<f64>,
-    pub lookahead: Vector3<f64>,
+    pub acceleration: Vector3<T>,
+    pub lookahead: Vector3<T>,
     /// Load factor the wings must make.
-    pub nz: f64,
+    pub nz: T,
     /// Roll angle from the body's present attitude to the one that points the lift along
     /// the required specific force, rad (+ right wing down).
-    pub bank_error: f64,
-    pub projection: Projection,
+    pub bank_error: T,
+    pub projection: Projection<T>,
+}
+
+/// `x` but at least `lo` (as `f64::max` for a finite `x`), on its value.
+fn at_least<T: Real>(x: T, lo: f64) -> T {
+    x.clamp_re(lo, f64::INFINITY)
 }
 
 /// The required acceleration toward the look-ahead point (docs/control.md, step 2).
 /// Returns the acceleration, the look-ahead point and the path's curvature there.
-pub fn required_acceleration(
+pub fn required_acceleration<T: Real>(
     path: &Path,
-    nearest: &Projection,
-    aircraft: &Aircraft,
+    nearest: &Projection<T>,
+    aircraft: &Aircraft<T>,
     gains: &Gains,
-) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
+) -> (Vector3<T>, Vector3<T>, Vector3<T>) {
     let v = aircraft.ground_velocity;
-    let speed = v.norm().max(1.0);
+    let speed = at_least(v.norm(), 1.0);
     let v_hat = v / speed;
-    let reach = (speed * gains.lookahead_time).max(gains.lookahead_min);
+    let reach = at_least(speed * gains.lookahead_time, gains.lookahead_min);
     let ahead = path.at(nearest.s + reach);
     let lookahead = ahead.point;
     let to_lookahead = lookahead - aircraft.position;
-    let distance = to_lookahead.norm().max(1.0);
+    let distance = at_least(to_lookahead.norm(), 1.0);
     let l_hat = to_lookahead / distance;
     // The look-ahead point lies on the path, so on an arc the chord geometry makes this
     // exactly V²/R toward the centre (sin η = d / 2R for a chord d): the curvature
     // feed-forward is already in it, and it rises before the arc begins.
-    let pursuit = (l_hat - v_hat * l_hat.dot(&v_hat)) * (gains.l1_gain * speed * speed / distance);
+    let pursuit =
+        (l_hat - v_hat * l_hat.dot(&v_hat)) * (T::from(gains.l1_gain) * speed * speed / distance);
     (pursuit, lookahead, ahead.curvature)
 }
 
@@ -93,49 +101,52 @@ pub fn required_acceleration(
 /// - Where little lift is needed (a vertical climb) its direction says little, so the roll
 ///   aims at f⊥ + bank_fade·g·n̂, with n̂ the direction the path will curve next (at the
 ///   look-ahead point): the aircraft rolls into the plane of the coming arc while unloaded.
-pub fn lift_command(
-    acceleration: &Vector3<f64>,
-    along: f64,
-    next_turn: &Vector3<f64>,
-    aircraft: &Aircraft,
+pub fn lift_command<T: Real>(
+    acceleration: &Vector3<T>,
+    along: T,
+    next_turn: &Vector3<T>,
+    aircraft: &Aircraft<T>,
     gains: &Gains,
-) -> (f64, f64) {
+) -> (T, T) {
     let w = aircraft.air_velocity;
-    let w_hat = w / w.norm().max(1.0);
-    let v_hat = aircraft.ground_velocity / aircraft.ground_velocity.norm().max(1.0);
-    let f = acceleration + v_hat * along - Vector3::new(0.0, 0.0, gains.gravity);
+    let w_hat = w / at_least(w.norm(), 1.0);
+    let v_hat = aircraft.ground_velocity / at_least(aircraft.ground_velocity.norm(), 1.0);
+    let f = acceleration + v_hat * along - Vector3::new(0.0, 0.0, gains.gravity).map(T::from);
     let lift = f - w_hat * f.dot(&w_hat);
     let turn = next_turn - w_hat * next_turn.dot(&w_hat);
-    let turn = if turn.norm() > 1e-9 {
+    let turn = if turn.norm().re() > 1e-9 {
         turn.normalize()
     } else {
         Vector3::zeros()
     };
-    let reference = lift + turn * (gains.bank_fade * gains.gravity);
+    let reference = lift + turn * T::from(gains.bank_fade * gains.gravity);
     let body = aircraft.attitude.inverse_transform_vector(&reference);
     let mut bank_error = body.y.atan2(-body.z);
-    if reference.norm() < gains.push_limit * gains.gravity
-        && bank_error.abs() > std::f64::consts::FRAC_PI_2
+    if reference.norm().re() < gains.push_limit * gains.gravity
+        && bank_error.re().abs() > std::f64::consts::FRAC_PI_2
     {
-        bank_error -= std::f64::consts::PI.copysign(bank_error);
+        bank_error -= T::from(std::f64::consts::PI.copysign(bank_error.re()));
     }
-    let fade = (reference.norm() / (gains.bank_fade * gains.gravity)).min(1.0);
+    let fade =
+        (reference.norm() / (gains.bank_fade * gains.gravity)).clamp_re(f64::NEG_INFINITY, 1.0);
     let nz = -aircraft.attitude.inverse_transform_vector(&lift).z / gains.gravity;
-    (nz.clamp(gains.nz_min, gains.nz_max), bank_error * fade)
+    (nz.clamp_re(gains.nz_min, gains.nz_max), bank_error * fade)
 }
 
 /// The whole guidance law at one instant; `progress` is the path distance reached so far.
-pub fn guide(
+/// Over any [`Real`]: in `f64` for Co-Simulation's step, in dual numbers for the exact
+/// derivatives of Model Exchange (the path's piece and the progress held).
+pub fn guide<T: Real>(
     path: &Path,
     progress: f64,
-    aircraft: &Aircraft,
-    airspeed: f64,
+    aircraft: &Aircraft<T>,
+    airspeed: T,
     gains: &Gains,
-) -> Command {
-    let nearest = path.project(&aircraft.position, progress, 3000.0);
+) -> Command<T> {
+    let nearest = path.project_real(&aircraft.position, progress, 3000.0);
     let (acceleration, lookahead, next_turn) =
         required_acceleration(path, &nearest, aircraft, gains);
-    let along = gains.speed_gain * (path.speed - airspeed);
+    let along = (T::from(path.speed) - airspeed) * gains.speed_gain;
     let (nz, bank_error) = lift_command(&acceleration, along, &next_turn, aircraft, gains);
     Command {
         acceleration,

@@ -14,6 +14,8 @@
 
 use nalgebra::Vector3;
 
+use crate::math::real::Real;
+
 /// The paper's F-16 path (Yoshitani et al., Figs. 3-4; docs/control.md): 400 ft level, a quarter
 /// upward circle of 1700 ft, 800 ft vertical, a quarter circle ending level heading east.
 pub const PAPER_PATH: &str = "\
@@ -53,12 +55,17 @@ impl Piece {
     }
 
     /// Point, unit tangent and curvature vector (toward the centre, magnitude 1/R) at
-    /// distance `s` from the piece's start.
-    fn at(&self, s: f64) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
+    /// distance `s` from the piece's start, over any [`Real`].
+    fn at<T: Real>(&self, s: T) -> (Vector3<T>, Vector3<T>, Vector3<T>) {
+        let real = |v: Vector3<f64>| v.map(T::from);
         match *self {
             Piece::Line {
                 start, direction, ..
-            } => (start + direction * s, direction, Vector3::zeros()),
+            } => (
+                real(start) + real(direction) * s,
+                real(direction),
+                Vector3::zeros(),
+            ),
             Piece::Arc {
                 center,
                 radius,
@@ -66,10 +73,11 @@ impl Piece {
                 tangent,
                 ..
             } => {
+                let (center, inward, tangent) = (real(center), real(inward), real(tangent));
                 let (sin, cos) = (s / radius).sin_cos();
-                let point = center + (tangent * sin - inward * cos) * radius;
+                let point = center + (tangent * sin - inward * cos) * T::from(radius);
                 let direction = tangent * cos + inward * sin;
-                let curvature = (inward * cos - tangent * sin) / radius;
+                let curvature = (inward * cos - tangent * sin) / T::from(radius);
                 (point, direction, curvature)
             }
         }
@@ -122,15 +130,16 @@ pub fn direction(heading: f64, gamma: f64) -> Vector3<f64> {
     )
 }
 
-/// Where the aircraft is relative to the path.
+/// Where the aircraft is relative to the path (over any [`Real`]: in dual numbers for the
+/// exact derivatives of Model Exchange).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Projection {
+pub struct Projection<T: Real = f64> {
     /// Distance along the path of the nearest point.
-    pub s: f64,
-    pub point: Vector3<f64>,
-    pub tangent: Vector3<f64>,
+    pub s: T,
+    pub point: Vector3<T>,
+    pub tangent: Vector3<T>,
     /// Toward the centre of curvature, magnitude 1/R (zero on lines).
-    pub curvature: Vector3<f64>,
+    pub curvature: Vector3<T>,
     pub piece: usize,
 }
 
@@ -260,18 +269,19 @@ impl Path {
     }
 
     /// Point, tangent and curvature at distance `s`; beyond the end the path goes straight on.
-    pub fn at(&self, s: f64) -> Projection {
-        let s = s.max(0.0);
+    /// Over any [`Real`], the piece chosen on the value of `s`.
+    pub fn at<T: Real>(&self, s: T) -> Projection<T> {
+        let s = s.clamp_re(0.0, f64::INFINITY);
         let piece = self
             .starts
             .iter()
-            .rposition(|&start| start <= s)
+            .rposition(|&start| start <= s.re())
             .unwrap_or(0);
         let last = self.pieces.len() - 1;
         let local = s - self.starts[piece];
-        if piece == last && local > self.pieces[last].length() {
+        if piece == last && local.re() > self.pieces[last].length() {
             let end = self.pieces[last].length();
-            let (point, tangent, _) = self.pieces[last].at(end);
+            let (point, tangent, _) = self.pieces[last].at(T::from(end));
             return Projection {
                 s,
                 point: point + tangent * (local - end),
@@ -288,6 +298,27 @@ impl Path {
             curvature,
             piece,
         }
+    }
+
+    /// [`Path::project`] over any [`Real`]: the nearest point is sought on the value of `x`,
+    /// and where it is the foot of the perpendicular (inside a piece) its distance along the
+    /// path moves with `x` as the implicit function (p(s) − x)·t(s) = 0 says,
+    /// ds/dx = t / (1 + κ·(p − x)), exact to first order (a dual number's derivative; its
+    /// value is [`Path::project`]'s). Where the nearest point is held (at the progress, at a
+    /// piece's end) it does not move.
+    pub fn project_real<T: Real>(&self, x: &Vector3<T>, from: f64, window: f64) -> Projection<T> {
+        let value = x.map(|v| v.re());
+        let nearest = self.project(&value, from, window);
+        let mut s = T::from(nearest.s);
+        if T::DUAL {
+            let off = nearest.point - value;
+            let perpendicular = off.dot(&nearest.tangent).abs() <= 1e-9 * off.norm().max(1.0);
+            if perpendicular {
+                let moved = (x - value.map(T::from)).dot(&nearest.tangent.map(T::from));
+                s += moved / (1.0 + nearest.curvature.dot(&off));
+            }
+        }
+        self.at(s)
     }
 
     /// The nearest point to `x` at or after `from` (the aircraft's progress so far), among the

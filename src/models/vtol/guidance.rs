@@ -39,6 +39,7 @@ use serde::{Deserialize, Serialize};
 
 use super::mission::{Item, Mission};
 use crate::math::attitude::wrap_pi;
+use crate::math::real::Real;
 use crate::variables;
 
 const DEG: f64 = PI / 180.0;
@@ -286,16 +287,22 @@ impl State {
     }
 }
 
-/// The length of a horizontal vector, without overflow.
-pub fn length(v: Vector2<f64>) -> f64 {
-    v.x.hypot(v.y)
+/// The length of a horizontal vector, without overflow; over any [`Real`] (at zero with the
+/// symmetric slope 0).
+pub fn length<T: Real>(v: Vector2<T>) -> T {
+    let l = v.x.hypot(v.y);
+    if T::DUAL && l.re() == 0.0 {
+        T::from(0.0)
+    } else {
+        l
+    }
 }
 
 /// `v` shortened to at most `most` (kept if shorter).
-fn limited(v: Vector2<f64>, most: f64) -> Vector2<f64> {
+fn limited<T: Real>(v: Vector2<T>, most: f64) -> Vector2<T> {
     let l = length(v);
-    if l > most {
-        v * (most / l)
+    if l.re() > most {
+        v * (T::from(most) / l)
     } else {
         v
     }
@@ -303,54 +310,62 @@ fn limited(v: Vector2<f64>, most: f64) -> Vector2<f64> {
 
 /// The speed that brings the vehicle to rest in `distance`: linear (`gain` × distance) near
 /// the end, braking at `accel` farther out, continuous in value and slope.
-pub fn approach_speed(distance: f64, gain: f64, accel: f64) -> f64 {
-    let d = distance.abs();
+pub fn approach_speed<T: Real>(distance: T, gain: f64, accel: f64) -> T {
+    // |distance|, with the slope of the side it lies on (the linear part's slope at 0)
+    let negative = distance.re().is_sign_negative();
+    let d = if negative { -distance } else { distance };
     let linear_limit = accel / (gain * gain);
     let speed = if gain <= 0.0 {
-        (2.0 * accel * d).sqrt()
-    } else if d <= linear_limit || accel <= 0.0 {
-        gain * d
+        (d * (2.0 * accel)).sqrt()
+    } else if d.re() <= linear_limit || accel <= 0.0 {
+        d * gain
     } else {
-        (2.0 * accel * (d - 0.5 * linear_limit)).sqrt()
+        ((d - 0.5 * linear_limit) * (2.0 * accel)).sqrt()
     };
-    speed.copysign(distance)
+    if negative {
+        -speed
+    } else {
+        speed
+    }
 }
 
 /// The horizontal velocity command that flies from `leg_start` to `target` at `speed` (a
 /// hold when they coincide), slowing down near the target.
-pub fn velocity_command(
-    position: Vector2<f64>,
+pub fn velocity_command<T: Real>(
+    position: Vector2<T>,
     leg_start: Vector2<f64>,
     target: Vector2<f64>,
     speed: f64,
     gain: f64,
     accel: f64,
-) -> Vector2<f64> {
-    let to_target = target - position;
+) -> Vector2<T> {
+    let to_target = target.map(T::from) - position;
     let leg = target - leg_start;
     let command = if length(leg) > 1e-6 {
-        let along_unit = leg / length(leg);
+        let along_unit = (leg / length(leg)).map(T::from);
         let along = along_unit.dot(&to_target);
         let cross = to_target - along_unit * along;
-        along_unit * approach_speed(along, gain, accel).clamp(-speed, speed) + cross * gain
+        along_unit * approach_speed(along, gain, accel).clamp_re(-speed, speed)
+            + cross * T::from(gain)
     } else {
         let distance = length(to_target);
-        if distance > 0.0 {
+        if distance.re() > 0.0 {
             to_target * (approach_speed(distance, gain, accel) / distance)
         } else {
-            to_target
+            // at the target: zero, with the linear part's slope
+            to_target * T::from(gain)
         }
     };
     limited(command, speed)
 }
 
 /// Tilt commands (φ, θ) for a horizontal acceleration `accel` (north, east) at heading `psi`.
-pub fn tilt_command(accel: Vector2<f64>, psi: f64, gravity: f64) -> (f64, f64) {
+pub fn tilt_command<T: Real>(accel: Vector2<T>, psi: T, gravity: f64) -> (T, T) {
     let (s, c) = psi.sin_cos();
     let forward = c * accel.x + s * accel.y;
     let right = -s * accel.x + c * accel.y;
-    let theta = (-forward).atan2(gravity);
-    let phi = (right * theta.cos()).atan2(gravity);
+    let theta = (-forward).atan2(T::from(gravity));
+    let phi = (right * theta.cos()).atan2(T::from(gravity));
     (phi, theta)
 }
 
@@ -493,6 +508,166 @@ pub fn step(
         climb_rate,
         velocity: velocity_cmd,
     }
+}
+
+variables! {
+    /// The continuous states of Model Exchange (`docs/model-exchange.md`): the velocity
+    /// command's lag and the velocity integrator; the altitude command is the output h_cmd.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct States {
+        /// The ground velocity command, north, as it follows the position loop (velocity_smoothing, max_accel)
+        velocity_cmd_n: f64 = state("m/s"),
+        /// The ground velocity command, east
+        velocity_cmd_e: f64 = state("m/s"),
+        /// Integral of the velocity error times velocity_integral_gain, north (an acceleration)
+        velocity_integral_n: f64 = state("m/s2"),
+        /// Integral of the velocity error times velocity_integral_gain, east
+        velocity_integral_e: f64 = state("m/s2"),
+    }
+
+    /// The derivatives of the continuous states.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Derivatives {
+        /// Rate of velocity_cmd_n
+        der_velocity_cmd_n: f64 = derivative("der(velocity_cmd_n)", "m/s2"),
+        /// Rate of velocity_cmd_e
+        der_velocity_cmd_e: f64 = derivative("der(velocity_cmd_e)", "m/s2"),
+        /// Rate of velocity_integral_n
+        der_velocity_integral_n: f64 = derivative("der(velocity_integral_n)", "m/s3"),
+        /// Rate of velocity_integral_e
+        der_velocity_integral_e: f64 = derivative("der(velocity_integral_e)", "m/s3"),
+        /// Rate of the altitude command h_cmd
+        der_h_cmd: f64 = derivative("der(h_cmd)", "m/s"),
+    }
+}
+
+/// The continuous states in Model Exchange's order: the velocity command, the velocity
+/// integral, the altitude command.
+pub const NX: usize = 5;
+
+impl State {
+    /// The continuous states (Model Exchange), in [`NX`]'s order.
+    pub fn continuous_states(&self) -> [f64; NX] {
+        let (v, i) = (self.velocity_cmd, self.velocity_integral);
+        [v.x, v.y, i.x, i.y, self.h_cmd]
+    }
+
+    /// The continuous states `x` into the state.
+    pub fn set_continuous_states(&mut self, x: &[f64; NX]) {
+        self.velocity_cmd = Vector2::new(x[0], x[1]);
+        self.velocity_integral = Vector2::new(x[2], x[3]);
+        self.h_cmd = x[4];
+    }
+}
+
+/// The ODE whose step [`step`] takes, for Model Exchange, over any [`Real`]: the derivatives
+/// of the states `x` ([`NX`]'s order) at the inputs `u` (as [`Inputs`]) with the item being
+/// flown and everything else of `state` held, and the Real outputs into `y` (phi_cmd,
+/// theta_cmd, psi_cmd, h_cmd, climb_rate_cmd, target_n, target_e, target_h,
+/// distance_to_target, vel_n_cmd, vel_e_cmd). What has no ODE is held or off: the item, the
+/// targets, the heading command (a ramp at yaw_rate, not driven by the vehicle) and the
+/// landing's touchdown are held; the climb rate's limit (vertical_accel) is off (a rate limit
+/// is no ODE: the altitude command moves at the climb rate the item wants); the velocity
+/// command follows the position loop with its lag and its acceleration limit.
+pub fn continuous<T: Real>(
+    state: &State,
+    mission: &Mission,
+    g: &Gains,
+    x: &[T; NX],
+    u: &[T; 7],
+    y: Option<&mut [T; 11]>,
+) -> [T; NX] {
+    let [pos_n, pos_e, h, vel_n, vel_e, _vel_d, psi] = *u;
+    let (velocity_cmd, integral, h_cmd) =
+        (Vector2::new(x[0], x[1]), Vector2::new(x[2], x[3]), x[4]);
+    let item = mission.items.get(state.item).copied();
+    let position = Vector2::new(pos_n, pos_e);
+    let velocity = Vector2::new(vel_n, vel_e);
+    let zero = T::from(0.0);
+
+    // Altitude profile: the climb rate the item wants.
+    let climb_rate = if state.landed {
+        zero
+    } else if let Some(Item::Land { rate }) = item {
+        let rate = rate.unwrap_or(g.land_rate);
+        let flare = state.home_h + g.flare_height;
+        let above = (h_cmd - flare).clamp_re(0.0, f64::INFINITY);
+        -(above + rate).clamp_re(f64::NEG_INFINITY, g.climb_rate.max(rate))
+    } else {
+        let limit = match item {
+            Some(Item::Takeoff { rate, .. }) => rate.unwrap_or(g.climb_rate),
+            _ => g.climb_rate,
+        };
+        let to_go = T::from(state.target_h) - h_cmd;
+        approach_speed(to_go, g.vertical_gain, g.vertical_accel).clamp_re(-limit, limit)
+    };
+
+    let on_the_ground = match item {
+        Some(Item::Takeoff { .. }) => h.re() < state.item_start_h + g.liftoff_height,
+        _ => state.landed,
+    };
+    let (phi, theta, commanded, rates) = match item {
+        Some(Item::Attitude { pitch, roll, .. }) => {
+            (T::from(roll), T::from(pitch), Vector2::zeros(), [zero; 4])
+        }
+        _ if on_the_ground => (zero, zero, Vector2::zeros(), [zero; 4]),
+        _ => {
+            let speed = match item {
+                Some(Item::Goto { speed, .. }) => speed.unwrap_or(g.speed),
+                _ => g.speed,
+            };
+            let wanted = velocity_command(
+                position,
+                state.leg_start,
+                state.target,
+                speed,
+                g.position_gain,
+                g.max_accel,
+            );
+            // the lag (none: the command is the position loop's, and its rate is not fed forward)
+            let (velocity_cmd, change) = if g.velocity_smoothing > 0.0 {
+                let rate = (wanted - velocity_cmd) / T::from(g.velocity_smoothing);
+                (velocity_cmd, limited(rate, g.max_accel))
+            } else {
+                (wanted, Vector2::zeros())
+            };
+            let error = velocity_cmd - velocity;
+            let accel = change
+                + velocity_cmd * T::from(g.drag_feedforward)
+                + error * T::from(g.velocity_gain)
+                + integral;
+            let max_accel = g.gravity * g.max_tilt.tan();
+            // anti-windup: no integration that pushes a limited command further out, nor the
+            // integral beyond its limit
+            let mut integrating = error * T::from(g.velocity_integral_gain);
+            let pushing = length(accel).re() > max_accel && error.dot(&accel).re() >= 0.0;
+            let at_limit = length(integral).re() >= g.velocity_integral_limit
+                && integral.dot(&integrating).re() > 0.0;
+            if pushing || at_limit {
+                integrating = Vector2::zeros();
+            }
+            let (phi, theta) = tilt_command(limited(accel, max_accel), psi, g.gravity);
+            let rates = [change.x, change.y, integrating.x, integrating.y];
+            (phi, theta, velocity_cmd, rates)
+        }
+    };
+    if let Some(y) = y {
+        let target = state.target.map(T::from);
+        *y = [
+            phi,
+            theta,
+            T::from(state.psi_cmd),
+            h_cmd,
+            climb_rate,
+            target.x,
+            target.y,
+            T::from(state.target_h),
+            length(target - position),
+            commanded.x,
+            commanded.y,
+        ];
+    }
+    [rates[0], rates[1], rates[2], rates[3], climb_rate]
 }
 
 /// Whether `elapsed` has reached `duration`, whatever rounding the master's time arithmetic

@@ -6,11 +6,18 @@ use std::f64::consts::PI;
 
 use nalgebra::Vector2;
 
-use super::guidance::{length, step, Commands, Gains, Inputs, State};
+use super::guidance::{
+    continuous, length, step, Commands, Derivatives, Gains, Inputs, State, States, NX,
+};
 use super::mission::{Mission, PAPER_SCENARIO};
-use crate::blocks::controller::{finite, Controller, ControllerFmu};
+use crate::blocks::controller::{
+    controller_info, finite, names_of, Continuous, Controller, ControllerFmu, ModelExchange,
+};
 use crate::blocks::scenario::Source;
+use crate::fmi::declare::Group;
 use crate::fmi::{Log, ModelInfo, Resources, Slot, Values};
+use crate::math::real::Real;
+use crate::math::state_space::StateSpace;
 use crate::{model_variables, variables};
 
 variables! {
@@ -65,10 +72,16 @@ model_variables! {
         gains: Gains,
         inputs: Inputs,
         outputs: Outputs,
+        states: States,
+        derivatives: Derivatives,
     }
 }
 
-pub static INFO: ModelInfo = ModelInfo::new(
+/// The continuous part's sizes: the states ([`NX`]), the inputs, the Real outputs.
+const NU: usize = 7;
+const NY: usize = 11;
+
+pub static INFO: ModelInfo = controller_info::<State, NX, NU, NY>(
     "VtolGuidance",
     "Ducted-fan VTOL flight-path and velocity controller: flies a mission (takeoff, waypoints at a speed, hover, yaw, land, open attitude schedules) known beforehand, commanding pitch, roll, yaw and altitude",
     Variables::ALL,
@@ -166,12 +179,178 @@ impl Controller for State {
         }
         Ok(())
     }
+
+    const MODEL_EXCHANGE: Option<ModelExchange<State>> = Some(ModelExchange::of());
 }
+
+/// The guidance's continuous part ([`continuous`]) with the item being flown held.
+pub struct Law<'a> {
+    state: &'a State,
+    mission: &'a Mission,
+    gains: &'a Gains,
+}
+
+impl StateSpace<NX, NU, NY> for Law<'_> {
+    const STATES: [&'static str; NX] = {
+        let [a, b, c, d] = names_of::<4>(States::VARIABLES);
+        [a, b, c, d, "h_cmd"]
+    };
+    const INPUTS: [&'static str; NU] = names_of(Inputs::VARIABLES);
+    const OUTPUTS: [&'static str; NY] = [
+        "phi_cmd",
+        "theta_cmd",
+        "psi_cmd",
+        "h_cmd",
+        "climb_rate_cmd",
+        "target_n",
+        "target_e",
+        "target_h",
+        "distance_to_target",
+        "vel_n_cmd",
+        "vel_e_cmd",
+    ];
+
+    fn evaluate<T: Real>(&self, x: &[T; NX], u: &[T; NU], y: Option<&mut [T; NY]>) -> [T; NX] {
+        continuous(self.state, self.mission, self.gains, x, u, y)
+    }
+}
+
+impl Continuous<NX, NU, NY> for State {
+    type Law<'a> = Law<'a>;
+
+    fn law<'a>(&'a self, (mission, gains): &'a Self::Gains, _: &Inputs) -> Result<Law<'a>, String> {
+        Ok(Law {
+            state: self,
+            mission,
+            gains,
+        })
+    }
+
+    fn states(&self) -> [f64; NX] {
+        self.continuous_states()
+    }
+
+    fn set_states(&mut self, x: &[f64; NX]) {
+        self.set_continuous_states(x);
+    }
+
+    const STRUCTURE: fn() -> Vec<Vec<bool>> = || {
+        let gains = VARIABLES.gains.read(&Values::start(Variables::ALL));
+        let mut depends = vec![vec![false; NX + NU]; NX + NY];
+        for (mission, held) in generic_items() {
+            let law = Law {
+                state: &held,
+                mission: &mission,
+                gains: &gains,
+            };
+            for (d, found) in depends.iter_mut().zip(law.sparsity(&GENERIC)) {
+                for (d, f) in d.iter_mut().zip(found) {
+                    *d |= f;
+                }
+            }
+        }
+        depends
+    };
+}
+
+/// Missions at a generic item of each kind that the law treats differently: a goto (the leg,
+/// flown off it), a hover (the hold), a landing (its descent), an attitude item.
+fn generic_items() -> Vec<(Mission, State)> {
+    [
+        "goto 30 10 5 speed 3",
+        "hover 10",
+        "land",
+        "attitude 2 pitch 5 roll 3",
+    ]
+    .into_iter()
+    .map(|text| {
+        let mission = Mission::parse(text).expect("a mission");
+        let u = Inputs {
+            pos_n: 1.0,
+            pos_e: -2.0,
+            h: 3.0,
+            ..Inputs::default()
+        };
+        let state = State::start(&mission, &u, 0.0);
+        (mission, state)
+    })
+    .collect()
+}
+
+/// Generic points of the continuous part: the vehicle off the leg and moving, no limit
+/// reached (but the land's flare), no partial zero by accident.
+const GENERIC: [([f64; NX], [f64; NU]); 2] = [
+    (
+        [0.3, -0.2, 0.05, 0.04, 3.2],
+        [2.0, -1.5, 3.1, 0.4, -0.3, -0.1, 0.2],
+    ),
+    (
+        [-0.1, 0.4, -0.03, 0.06, 2.7],
+        [1.2, -2.5, 2.9, -0.2, 0.5, 0.1, -0.4],
+    ),
+];
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::blocks::controller::checks;
     use crate::fmi::Model;
+
+    #[test]
+    fn model_exchange_is_the_continuous_limit_of_the_co_simulation_step() {
+        // Hovering 1 m off the target, moving: the position and velocity loops and the
+        // velocity integral all move, and nothing reaches a limit in 2 s.
+        let hover = [("mission", "hover 100")];
+        let off = [
+            ("pos_n", 1.0),
+            ("pos_e", -0.5),
+            ("vel_n", 0.3),
+            ("vel_e", 0.1),
+            ("psi", 0.3),
+        ];
+        let limit =
+            |cs_step| checks::continuous_limit_with::<State>(&hover, &[], &off, 2.0, cs_step, 1e-2);
+        let worst = limit(1e-4);
+        println!("2 s, CS in steps of 0.1 ms against RK4 of ME in 10 ms: {worst:.1e}");
+        assert!(worst < 1e-3, "{worst}");
+        // and a step of 50 ms is visibly not the limit: the check can fail
+        assert!(limit(5e-2) > 3.0 * worst);
+    }
+
+    #[test]
+    fn the_directional_derivatives_are_exact_and_the_structure_holds_every_partial() {
+        for (mission, held) in generic_items() {
+            for (x, u) in &GENERIC {
+                let values = Values::start(Variables::ALL);
+                let gains = VARIABLES.gains.read(&values);
+                let law = Law {
+                    state: &held,
+                    mission: &mission,
+                    gains: &gains,
+                };
+                crate::math::state_space::checks::assert_directional_is_the_jacobian_times_the_direction(&law, x, u);
+                let step = |v: &f64| 1e-6 * v.abs().max(1.0);
+                let worst = crate::math::state_space::checks::largest_difference(
+                    &law,
+                    (x, u),
+                    (&x.map(|v| step(&v)), &u.map(|v| step(&v))),
+                    |_, _| true,
+                );
+                assert!(worst < 1e-6, "{worst} in {mission:?}");
+            }
+            let points: Vec<_> = (1..20)
+                .map(|k| {
+                    let s = |i: usize| ((k * 7 + i * 13) as f64 * 0.37).sin();
+                    let (x, u) = GENERIC[k % 2];
+                    (
+                        std::array::from_fn(|i| x[i] + 0.05 * s(i)),
+                        std::array::from_fn(|i| u[i] + 0.1 * s(i + NX)),
+                    )
+                })
+                .collect();
+            checks::assert_structure_holds(&held, &points);
+        }
+    }
 
     const DEG: f64 = PI / 180.0;
 

@@ -118,12 +118,16 @@ model_variables! {
     }
 }
 
+/// Model Exchange beside Co-Simulation: in Model Exchange the wind is the field alone, a
+/// function of time (no continuous state; see [`Wind`]'s Model Exchange methods).
 pub static INFO: ModelInfo = ModelInfo::new(
     "Wind",
     "Wind for the plants' wind inputs (NED velocity of the air mass): a constant mean wind, a step wind, a 1-cosine gust and MIL-F-8785C Dryden turbulence",
     Variables::ALL,
     (0.0, 60.0, 0.01),
-);
+)
+.with_model_exchange()
+.with_directional_derivative();
 
 fn field(p: &Parameters) -> WindField {
     WindField {
@@ -345,11 +349,82 @@ impl Model for Wind {
         self.state = saved;
         Ok(())
     }
+
+    // Model Exchange: the wind field alone, at the importer's time. The turbulence is off:
+    // it is white noise through the Dryden filters, which have no continuous meaning without
+    // their noise (a filter left to itself only decays to rest) and whose outputs would
+    // depend directly on the heading and altitude inputs, making a loop of the plant, the
+    // sensors and the wind that no component could break. No continuous state, no output
+    // depends on an input (the ModelStructure is Co-Simulation's), every partial is zero.
+
+    fn continuous_states(&self, _x: &mut [f64]) {}
+
+    fn set_continuous_states(&mut self, _x: &[f64], _values: &Values) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn derivatives(&self, _time: f64, _values: &Values, _dx: &mut [f64]) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn compute_outputs(&self, time: f64, values: &mut Values) -> Result<(), String> {
+        self.write_outputs(time, values, false);
+        Ok(())
+    }
+
+    fn directional_derivative(
+        &self,
+        _time: f64,
+        _values: &Values,
+        _unknowns: &[u32],
+        _knowns: &[u32],
+        _seed: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), String> {
+        out.fill(0.0);
+        Ok(())
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn model_exchange_is_the_field_alone_at_the_importers_time() {
+        let on = [
+            ("turbulence_w20", Value::Real(10.0)),
+            ("step_time", Value::Real(20.0)),
+            ("step_speed", Value::Real(30.0)),
+            ("gust_start", Value::Real(5.0)),
+            ("gust_length", Value::Real(2.0)),
+            ("gust_down", Value::Real(3.0)),
+        ];
+        let (wind, mut values) = turbulent(&on, FLIGHT);
+        for t in [0.0, 5.5, 6.0, 19.0, 20.0, 30.0] {
+            set_inputs(&mut values, (100.0 + t, 10.0 * t, 0.1 * t));
+            wind.compute_outputs(t, &mut values).unwrap();
+            let w = wind.field.at(t);
+            let o = VARIABLES.outputs.read(&values);
+            assert_eq!(
+                (o.wind_n, o.wind_e, o.wind_d),
+                (w.x + 0.0, w.y + 0.0, w.z + 0.0)
+            );
+            assert_eq!(VARIABLES.gusts.read(&values).gust_u, 0.0);
+        }
+        let mut out = [1.0; 3];
+        (wind.directional_derivative(
+            1.0,
+            &values,
+            &[11, 12, 13],
+            &[24, 25, 26],
+            &[1.0; 3],
+            &mut out,
+        ))
+        .unwrap();
+        assert_eq!(out, [0.0; 3]);
+        assert!(INFO.continuous_states().is_empty());
+    }
 
     #[test]
     fn the_defaults_are_calm() {
