@@ -177,10 +177,22 @@ ME_START = {
     "VtolAttitude": {"phi_cmd": 0.02, "theta_cmd": -0.03, "psi_cmd": 0.02, "h": 10, "h_cmd": 10.1,
                      "rotor_speed": 1032},
     "Sensors": {"vt_lag": 0.2, "q_lag": 0.05, "q_true": 0.1, "psi_lag": 0.5, "psi_true": 0.3},
+    # flying north along the paper path's first line 10 m to its right, drifting further right
+    # (the ramp of pos_e below); no state, the progress held
+    "FixedWingGuidance": {"pos_n": 10, "pos_e": 10, "vel_n": 156, "vt": 156, "alpha": 0.04, "theta": 0.04},
+    # hovering 1 m off the hold (the mission's one item), moving: the velocity command's lag
+    # and the integrator move
+    "VtolGuidance": {"mission": "hover 100", "vel_n": 0.2, "psi": 0.3},
+    # the mean wind and a gust: the field alone (no state)
+    "Wind": {"mean_speed": 3, "gust_start": 1, "gust_length": 4, "gust_amplitude": 5, "gust_down": 1},
 }
+# inputs that change: a ramp of each's (fmusim interpolates it in ME, holds it in CS)
+ME_RAMPS = {"Sensors": ("vt_true", 150.0, 160.0), "FixedWingGuidance": ("pos_e", 10.0, 40.0),
+            "VtolGuidance": ("pos_n", 1.0, 1.0)}
 # measured: the largest difference of an output between ME (CVODE at 1e-8) and CS (the default
 # communication step) relative to the larger of 1 and the output, with margin
-ME_AGAINST_CS = {"FixedWingAutopilot": 1e-3, "VtolAttitude": 2e-2, "Sensors": 1e-4}
+ME_AGAINST_CS = {"FixedWingAutopilot": 1e-3, "VtolAttitude": 2e-2, "Sensors": 1e-4, "FixedWingGuidance": 2e-3,
+                 "VtolGuidance": 1e-2, "Wind": 1e-12}
 
 
 @pytest.mark.parametrize("name", ME_CONTROLLERS)
@@ -191,10 +203,12 @@ def test_fmusim_integrates_the_controller_as_model_exchange_as_it_runs_in_co_sim
     fmusim = importer("FMUSIM")
     fmu = dist(f"{name}.fmu")
     stop, step = default_experiment(fmu)
-    starts = [a for k, v in ME_START[name].items() for a in ("--start-value", k, repr(float(v)))]
+    starts = [a for k, v in ME_START[name].items()
+              for a in ("--start-value", k, v if isinstance(v, str) else repr(float(v)))]
     ramp = None
-    if name == "Sensors":
-        ramp = np.array([(0.0, 150.0), (stop, 160.0)], dtype=[("time", float), ("vt_true", float)])
+    if name in ME_RAMPS:
+        variable, first, last = ME_RAMPS[name]
+        ramp = np.array([(0.0, first), (stop, last)], dtype=[("time", float), (variable, float)])
     inputs = input_file(ramp, tmp_path / "in.csv")
     runs = {}
     for kind in ("me", "cs"):
