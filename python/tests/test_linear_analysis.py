@@ -262,11 +262,14 @@ def growing_frequency(y: np.ndarray, h: float) -> float:
 
 
 # The paper systems, flown as shipped but for the sensors' noise (their Model Exchange has
-# none); linearized at their start with the components that are not Model Exchange yet held
-# (issue 19's first section lands them one by one: the wind and the guidances last). Neither
-# starts steady (the F-16 pulls into the paper's loop with its elevator servo at its rate
-# limit; the ducted fan takes its first attitude command with two vanes at their limit), so the
-# loops checked are those that work at the start.
+# none); linearized at their start with every component closed (each is Model Exchange with
+# exact directional derivatives; the guidances' path piece and mission item held, the wind the
+# field alone). Neither starts steady (the F-16 pulls into the paper's loop with its elevator
+# servo at its rate limit; the ducted fan takes its first attitude command with two vanes at
+# their limit), so the loops checked are those that work at the start. The F-16's elevator
+# loop works from about 0.5 s (GM 14.9 dB at 15.6 rad/s there), but flown at 1.25 x its
+# margin it grows only to the servo's rate limit and oscillates at 8.3 rad/s (the rate limit's
+# describing function): no test of a linear margin (docs/linear-analysis.md).
 SENSED = ["vt", "alpha", "beta", "phi", "theta", "psi", "p", "q", "r", "pos_n", "pos_e", "h", "vel_n", "vel_e",
           "vel_d", "ax", "ay", "az", "nz"]
 QUIET = [f"Sensors.{s}_noise=0" for s in SENSED]
@@ -276,9 +279,10 @@ QUIET = [f"Sensors.{s}_noise=0" for s in SENSED]
 def paper(request):
     ssp = dist(f"{request.param}.ssp")
     with zipfile.ZipFile(ssp) as z:
-        held = [c.name for c in read_ssd_of(z) if b"<ModelExchange" not in
-                zipfile.ZipFile(z.open(c.uri)).read("modelDescription.xml")]
-    return request.param, ssp, analyze(ssp, QUIET, hold=held), held
+        components = [c.name for c in read_ssd_of(z)]
+        assert all(b"<ModelExchange" in zipfile.ZipFile(z.open(c.uri)).read("modelDescription.xml")
+                   for c in read_ssd_of(z)), "every component is Model Exchange: nothing is held"
+    return request.param, ssp, analyze(ssp, QUIET), components
 
 
 def read_ssd_of(z: zipfile.ZipFile):
@@ -294,7 +298,7 @@ def read_ssd_of(z: zipfile.ZipFile):
 
 
 def test_the_paper_systems_loops_are_every_plant_command(paper):
-    name, ssp, cl, held = paper
+    name, ssp, cl, components = paper
     expected = {"F16PaperPath": {"F16.elevator_cmd", "F16.aileron_cmd", "F16.rudder_cmd", "F16.throttle_cmd"},
                 "DuctedFanPaperAttitude": {"DuctedFan.vane1_cmd", "DuctedFan.vane2_cmd", "DuctedFan.vane3_cmd",
                                            "DuctedFan.vane4_cmd", "DuctedFan.rotor_speed_cmd"}}[name]
@@ -303,13 +307,20 @@ def test_the_paper_systems_loops_are_every_plant_command(paper):
     opened = {"F16PaperPath": {"F16.elevator_cmd"},
               "DuctedFanPaperAttitude": {"DuctedFan.vane1_cmd", "DuctedFan.vane3_cmd"}}[name]
     assert {l.name for l in cl.loops if l.continuous.zero} == opened
-    assert all(f"{c}: Jacobians by none: held" in " ".join(cl.notes) for c in held)
+    notes = " ".join(cl.notes)
+    assert all(f"{c}: Jacobians by fmi2GetDirectionalDerivative (exact)" in notes for c in components), notes
 
 
 def test_the_ducted_fans_heave_predicts_its_response_to_a_small_gust_in_hover(paper):
-    name, ssp, cl, held = paper
+    """The closed loop's heave pole (the altitude loop with the guidance's altitude command and
+    the wind in it) against the response to a small downdraft, decay rate and frequency within
+    10 %. The F-16's poles change faster than they decay in its pull-up (measured at 0.5, 1 and
+    2 s: the dutch roll -1.57 +- 3.74j, -3.04 +- 3.43j, -5.76 +- 6.79j; the path's heading mode
+    -0.46 +- 1.46j, -0.30 +- 1.40j, -0.22 +- 1.21j), so no pole of its start predicts a
+    response there (docs/linear-analysis.md)."""
+    name, ssp, cl, components = paper
     if name != "DuctedFanPaperAttitude":
-        pytest.skip("the F-16's lateral poles at its start do not last through the pull-up (docs/linear-analysis.md)")
+        pytest.skip("the F-16's poles do not last through the pull-up (docs/linear-analysis.md)")
     gust = ["Wind.gust_start=1", "Wind.gust_length=0.5", "Wind.gust_down=0.3"]
     base = run(ssp, stop=4.9, record=["DuctedFan.vel_d"], overrides=QUIET)["DuctedFan.vel_d"]
     moved = run(ssp, stop=4.9, record=["DuctedFan.vel_d"], overrides=QUIET + gust)["DuctedFan.vel_d"]
@@ -326,7 +337,7 @@ PAPER_LOOPS = {"F16PaperPath": ["F16.aileron_cmd", "F16.rudder_cmd"],
 def test_the_paper_systems_sampled_gain_margins_hold_in_flight(paper):
     """Scaled from the start: 0.8 × the sampled gain margin decays, 1.25 × ends a hundred times
     larger (growing, or bounded by the actuator's limits), oscillating at the phase crossover."""
-    name, ssp, cl, held = paper
+    name, ssp, cl, components = paper
     for loop in PAPER_LOOPS[name]:
         m = next(l for l in cl.loops if l.name == loop).sampled
         flown = {f: high_passed(fly_scaled(ssp, loop, f * m.gain_margin, 4.0, loop, QUIET)) for f in (0.8, 1.25)}
