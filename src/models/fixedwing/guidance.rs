@@ -9,7 +9,7 @@ use super::path::{Path, Projection};
 use crate::math::real::Real;
 use crate::variables;
 
-// The gains, declared as the FMU's variables (names, units, defaults).
+// The gains, the inputs and the outputs, declared as the FMU's variables (names, units, defaults).
 variables! {
     /// The guidance law's gains and limits (fixed parameters).
     #[derive(Clone, Copy, Debug, PartialEq)]
@@ -32,6 +32,68 @@ variables! {
         bank_fade: f64 = parameter("1", 0.5).range(1e-3, 10.0),
         /// Gravity used for the specific force
         gravity: f64 = parameter("m/s2", 9.80665).range(0.0, 100.0),
+    }
+
+    /// The aircraft's sensed state.
+    #[derive(Clone, Copy, Debug, Default, PartialEq)]
+    pub struct Inputs {
+        /// Position north
+        pos_n: f64 = input("m", 0.0),
+        /// Position east
+        pos_e: f64 = input("m", 0.0),
+        /// Altitude (positive up)
+        h: f64 = input("m", 0.0),
+        /// Ground velocity north
+        vel_n: f64 = input("m/s", 0.0),
+        /// Ground velocity east
+        vel_e: f64 = input("m/s", 0.0),
+        /// Ground velocity down
+        vel_d: f64 = input("m/s", 0.0),
+        /// True airspeed
+        vt: f64 = input("m/s", 0.0),
+        /// Angle of attack
+        alpha: f64 = input("rad", 0.0),
+        /// Sideslip angle
+        beta: f64 = input("rad", 0.0),
+        /// Roll angle
+        phi: f64 = input("rad", 0.0),
+        /// Pitch angle
+        theta: f64 = input("rad", 0.0),
+        /// Heading
+        psi: f64 = input("rad", 0.0),
+    }
+
+    /// The commands for the autopilot and where on the path the guidance is.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Outputs {
+        /// Load factor the wings must make
+        nz_cmd: f64 = output("1"),
+        /// Roll from the present attitude that points the lift where the required specific force is (+ right wing down)
+        bank_error: f64 = output("rad"),
+        /// Airspeed command: the path's speed
+        vt_cmd: f64 = output("m/s"),
+        /// Distance from the aircraft to the nearest point of the path
+        path_error: f64 = output("m"),
+        /// Distance along the path of the nearest point
+        path_s: f64 = output("m"),
+        /// Nearest point of the path, north
+        path_n: f64 = output("m"),
+        /// Nearest point of the path, east
+        path_e: f64 = output("m"),
+        /// Nearest point of the path, altitude
+        path_h: f64 = output("m"),
+        /// Look-ahead point, north
+        lookahead_n: f64 = output("m"),
+        /// Look-ahead point, east
+        lookahead_e: f64 = output("m"),
+        /// Look-ahead point, altitude
+        lookahead_h: f64 = output("m"),
+        /// Required acceleration, north
+        accel_n: f64 = output("m/s2"),
+        /// Required acceleration, east
+        accel_e: f64 = output("m/s2"),
+        /// Required acceleration, down
+        accel_d: f64 = output("m/s2"),
     }
 }
 

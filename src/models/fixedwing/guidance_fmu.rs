@@ -6,8 +6,8 @@
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-use super::guidance::{guide, Aircraft, Gains};
-use super::path::{Path, PAPER_PATH};
+use super::guidance::{guide, Aircraft, Gains, Inputs, Outputs};
+use super::path::{Path, PathSource, PAPER_PATH};
 use crate::blocks::controller::{
     controller_info, finite, names_of, Continuous, Controller, ControllerFmu, ModelExchange,
 };
@@ -17,80 +17,7 @@ use crate::fmi::{Log, ModelInfo, Resources, Slot, Values};
 use crate::math::attitude::Euler;
 use crate::math::real::Real;
 use crate::math::state_space::StateSpace;
-use crate::{model_variables, variables};
-
-variables! {
-    /// Where the path comes from.
-    #[derive(Clone, Debug, PartialEq)]
-    pub struct PathSource {
-        /// The desired path as text (start, line and arc items; see the documentation). Empty: the file path_file, else the FMU's resources/scenario.path, else the paper's path
-        path: String = string_parameter(""),
-        /// A file holding the path as text, read when path is empty: an absolute path, or a name in the FMU's resources folder
-        path_file: String = string_parameter(""),
-    }
-
-    /// The aircraft's sensed state.
-    #[derive(Clone, Copy, Debug, Default, PartialEq)]
-    pub struct Inputs {
-        /// Position north
-        pos_n: f64 = input("m", 0.0),
-        /// Position east
-        pos_e: f64 = input("m", 0.0),
-        /// Altitude (positive up)
-        h: f64 = input("m", 0.0),
-        /// Ground velocity north
-        vel_n: f64 = input("m/s", 0.0),
-        /// Ground velocity east
-        vel_e: f64 = input("m/s", 0.0),
-        /// Ground velocity down
-        vel_d: f64 = input("m/s", 0.0),
-        /// True airspeed
-        vt: f64 = input("m/s", 0.0),
-        /// Angle of attack
-        alpha: f64 = input("rad", 0.0),
-        /// Sideslip angle
-        beta: f64 = input("rad", 0.0),
-        /// Roll angle
-        phi: f64 = input("rad", 0.0),
-        /// Pitch angle
-        theta: f64 = input("rad", 0.0),
-        /// Heading
-        psi: f64 = input("rad", 0.0),
-    }
-
-    /// The commands for the autopilot and where on the path the guidance is.
-    #[derive(Clone, Copy, Debug, PartialEq)]
-    pub struct Outputs {
-        /// Load factor the wings must make
-        nz_cmd: f64 = output("1"),
-        /// Roll from the present attitude that points the lift where the required specific force is (+ right wing down)
-        bank_error: f64 = output("rad"),
-        /// Airspeed command: the path's speed
-        vt_cmd: f64 = output("m/s"),
-        /// Distance from the aircraft to the nearest point of the path
-        path_error: f64 = output("m"),
-        /// Distance along the path of the nearest point
-        path_s: f64 = output("m"),
-        /// Nearest point of the path, north
-        path_n: f64 = output("m"),
-        /// Nearest point of the path, east
-        path_e: f64 = output("m"),
-        /// Nearest point of the path, altitude
-        path_h: f64 = output("m"),
-        /// Look-ahead point, north
-        lookahead_n: f64 = output("m"),
-        /// Look-ahead point, east
-        lookahead_e: f64 = output("m"),
-        /// Look-ahead point, altitude
-        lookahead_h: f64 = output("m"),
-        /// Required acceleration, north
-        accel_n: f64 = output("m/s2"),
-        /// Required acceleration, east
-        accel_e: f64 = output("m/s2"),
-        /// Required acceleration, down
-        accel_d: f64 = output("m/s2"),
-    }
-}
+use crate::model_variables;
 
 model_variables! {
     /// FixedWingGuidance's variables, in value-reference order.
@@ -101,12 +28,6 @@ model_variables! {
         outputs: Outputs,
     }
 }
-
-/// The law's sizes in Model Exchange: no continuous state (the progress along the path is a
-/// discrete state, held), 12 inputs, 14 outputs.
-const NX: usize = 0;
-const NU: usize = 12;
-const NY: usize = 14;
 
 pub static INFO: ModelInfo = controller_info::<Progress, NX, NU, NY>(
     "FixedWingGuidance",
@@ -252,6 +173,12 @@ impl Controller for Progress {
 
     const MODEL_EXCHANGE: Option<ModelExchange<Progress>> = Some(ModelExchange::of());
 }
+
+/// The law's sizes in Model Exchange: no continuous state (the progress along the path is a
+/// discrete state, held), 12 inputs, 14 outputs.
+const NX: usize = 0;
+const NU: usize = 12;
+const NY: usize = 14;
 
 /// The guidance at its path and gains, the progress held: a static map of the sensed state
 /// to the commands (no continuous state).

@@ -15,6 +15,7 @@
 use nalgebra::Vector3;
 
 use crate::math::real::Real;
+use crate::variables;
 
 /// The paper's F-16 path (Yoshitani et al., Figs. 3-4; docs/control.md): 400 ft level, a quarter
 /// upward circle of 1700 ft, 800 ft vertical, a quarter circle ending level heading east.
@@ -350,6 +351,18 @@ impl Path {
             }
         }
         best
+    }
+}
+
+// Where the text comes from, declared as the FMU's variables.
+variables! {
+    /// Where the path comes from.
+    #[derive(Clone, Debug, PartialEq)]
+    pub struct PathSource {
+        /// The desired path as text (start, line and arc items; see the documentation). Empty: the file path_file, else the FMU's resources/scenario.path, else the paper's path
+        path: String = string_parameter(""),
+        /// A file holding the path as text, read when path is empty: an absolute path, or a name in the FMU's resources folder
+        path_file: String = string_parameter(""),
     }
 }
 

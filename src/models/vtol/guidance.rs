@@ -45,7 +45,7 @@ use crate::variables;
 const DEG: f64 = PI / 180.0;
 const INF: f64 = f64::INFINITY;
 
-// The gains and the inputs, declared as the FMU's variables (names, units, defaults).
+// The gains, the inputs and the outputs, declared as the FMU's variables (names, units, defaults).
 variables! {
     /// The guidance law's gains, limits and thresholds (fixed parameters).
     #[derive(Clone, Copy, Debug, PartialEq)]
@@ -104,6 +104,40 @@ variables! {
         landed_depth: f64 = parameter("m", 5.0).range(0.0, INF),
         /// Gravity, for the tilt that gives an acceleration
         gravity: f64 = parameter("m/s2", 9.80665).range(1e-3, 100.0),
+    }
+
+    /// The commands for the attitude controller and what the guidance is doing.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Outputs {
+        /// Roll command (+ right side down: moves right)
+        phi_cmd: f64 = output("rad"),
+        /// Pitch command (+ nose up: moves backwards)
+        theta_cmd: f64 = output("rad"),
+        /// Heading command, in (-pi, pi]
+        psi_cmd: f64 = output("rad"),
+        /// Altitude command (positive up)
+        h_cmd: f64 = output("m"),
+        /// Climb rate of the altitude command (feed-forward for the altitude controller)
+        climb_rate_cmd: f64 = output("m/s"),
+        /// Mission item being flown: 1 for the first, ...; the number of items + 1 once the mission is complete (then the position is held)
+        phase: i32 = integer_output(),
+        /// true after a landing's touchdown, until the next item (connect to the attitude controller's landed: it takes the rotor down); false otherwise
+        // false at the start whatever the knowns (a touchdown takes time): declared so, it is no
+        // part of an initialization loop through the attitude controller, which OMSimulator
+        // 2.1.3 cannot solve with a Boolean in it.
+        landed: bool = boolean_output().initially_depends_on(&[]),
+        /// Position being flown to or held, north
+        target_n: f64 = output("m"),
+        /// Position being flown to or held, east
+        target_e: f64 = output("m"),
+        /// Altitude the altitude command moves to
+        target_h: f64 = output("m"),
+        /// Horizontal distance to the target position
+        distance_to_target: f64 = output("m"),
+        /// Ground velocity command, north (0 in attitude items and on the ground)
+        vel_n_cmd: f64 = output("m/s"),
+        /// Ground velocity command, east
+        vel_e_cmd: f64 = output("m/s"),
     }
 
     /// What the guidance measures: position (north, east, altitude up), ground velocity
@@ -384,6 +418,22 @@ fn ramp(value: f64, target: f64, rate: f64, dt: f64) -> (f64, f64) {
     (next, (next - value) / dt)
 }
 
+/// The velocity command the position loop wants for the item being flown (its leg at the
+/// goto's speed, or a hold at the `speed` parameter's), over any [`Real`].
+fn wanted_velocity<T: Real>(
+    state: &State,
+    item: Option<Item>,
+    g: &Gains,
+    position: Vector2<T>,
+) -> Vector2<T> {
+    let speed = match item {
+        Some(Item::Goto { speed, .. }) => speed.unwrap_or(g.speed),
+        _ => g.speed,
+    };
+    let (k, accel) = (g.position_gain, g.max_accel);
+    velocity_command(position, state.leg_start, state.target, speed, k, accel)
+}
+
 /// Advances the guidance to `time` (by `dt`) with inputs `u` and returns the commands.
 pub fn step(
     state: &mut State,
@@ -460,18 +510,7 @@ pub fn step(
             (0.0, 0.0, Vector2::zeros())
         }
         _ => {
-            let speed = match item {
-                Some(Item::Goto { speed, .. }) => speed.unwrap_or(g.speed),
-                _ => g.speed,
-            };
-            let wanted = velocity_command(
-                position,
-                state.leg_start,
-                state.target,
-                speed,
-                g.position_gain,
-                g.max_accel,
-            );
+            let wanted = wanted_velocity(state, item, g, position);
             let toward = if g.velocity_smoothing > 0.0 {
                 (wanted - state.velocity_cmd) * (dt / g.velocity_smoothing).min(1.0)
             } else {
@@ -612,18 +651,7 @@ pub fn continuous<T: Real>(
         }
         _ if on_the_ground => (zero, zero, Vector2::zeros(), [zero; 4]),
         _ => {
-            let speed = match item {
-                Some(Item::Goto { speed, .. }) => speed.unwrap_or(g.speed),
-                _ => g.speed,
-            };
-            let wanted = velocity_command(
-                position,
-                state.leg_start,
-                state.target,
-                speed,
-                g.position_gain,
-                g.max_accel,
-            );
+            let wanted = wanted_velocity(state, item, g, position);
             // the lag (none: the command is the position loop's, and its rate is not fed forward)
             let (velocity_cmd, change) = if g.velocity_smoothing > 0.0 {
                 let rate = (wanted - velocity_cmd) / T::from(g.velocity_smoothing);

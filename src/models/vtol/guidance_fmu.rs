@@ -7,9 +7,9 @@ use std::f64::consts::PI;
 use nalgebra::Vector2;
 
 use super::guidance::{
-    continuous, length, step, Commands, Derivatives, Gains, Inputs, State, States, NX,
+    continuous, length, step, Commands, Derivatives, Gains, Inputs, Outputs, State, States, NX,
 };
-use super::mission::{Mission, PAPER_SCENARIO};
+use super::mission::{Mission, MissionSource, PAPER_SCENARIO};
 use crate::blocks::controller::{
     controller_info, finite, names_of, Continuous, Controller, ControllerFmu, ModelExchange,
 };
@@ -18,52 +18,7 @@ use crate::fmi::declare::Group;
 use crate::fmi::{Log, ModelInfo, Resources, Slot, Values};
 use crate::math::real::Real;
 use crate::math::state_space::StateSpace;
-use crate::{model_variables, variables};
-
-variables! {
-    /// Where the mission comes from.
-    #[derive(Clone, Debug, PartialEq)]
-    pub struct MissionSource {
-        /// The mission as text (takeoff, goto, hover, yaw, land, attitude and speed items; see the documentation). Empty: the file mission_file, else the FMU's resources/scenario.mission, else the paper's attitude scenario
-        mission: String = string_parameter(""),
-        /// A file holding the mission as text, read when mission is empty: an absolute path, or a name in the FMU's resources folder
-        mission_file: String = string_parameter(""),
-    }
-
-    /// The commands for the attitude controller and what the guidance is doing.
-    #[derive(Clone, Copy, Debug, PartialEq)]
-    pub struct Outputs {
-        /// Roll command (+ right side down: moves right)
-        phi_cmd: f64 = output("rad"),
-        /// Pitch command (+ nose up: moves backwards)
-        theta_cmd: f64 = output("rad"),
-        /// Heading command, in (-pi, pi]
-        psi_cmd: f64 = output("rad"),
-        /// Altitude command (positive up)
-        h_cmd: f64 = output("m"),
-        /// Climb rate of the altitude command (feed-forward for the altitude controller)
-        climb_rate_cmd: f64 = output("m/s"),
-        /// Mission item being flown: 1 for the first, ...; the number of items + 1 once the mission is complete (then the position is held)
-        phase: i32 = integer_output(),
-        /// true after a landing's touchdown, until the next item (connect to the attitude controller's landed: it takes the rotor down); false otherwise
-        // false at the start whatever the knowns (a touchdown takes time): declared so, it is no
-        // part of an initialization loop through the attitude controller, which OMSimulator
-        // 2.1.3 cannot solve with a Boolean in it.
-        landed: bool = boolean_output().initially_depends_on(&[]),
-        /// Position being flown to or held, north
-        target_n: f64 = output("m"),
-        /// Position being flown to or held, east
-        target_e: f64 = output("m"),
-        /// Altitude the altitude command moves to
-        target_h: f64 = output("m"),
-        /// Horizontal distance to the target position
-        distance_to_target: f64 = output("m"),
-        /// Ground velocity command, north (0 in attitude items and on the ground)
-        vel_n_cmd: f64 = output("m/s"),
-        /// Ground velocity command, east
-        vel_e_cmd: f64 = output("m/s"),
-    }
-}
+use crate::model_variables;
 
 model_variables! {
     /// VtolGuidance's variables, in value-reference order.

@@ -21,6 +21,8 @@
 
 use std::f64::consts::PI;
 
+use crate::variables;
+
 const DEG: f64 = PI / 180.0;
 /// Largest magnitude of any number in a mission (m, m/s, deg, s): far beyond any flight, and
 /// small enough that nothing computed from it overflows.
@@ -251,6 +253,18 @@ impl Mission {
             }
         }
         Ok(mission)
+    }
+}
+
+// Where the text comes from, declared as the FMU's variables.
+variables! {
+    /// Where the mission comes from.
+    #[derive(Clone, Debug, PartialEq)]
+    pub struct MissionSource {
+        /// The mission as text (takeoff, goto, hover, yaw, land, attitude and speed items; see the documentation). Empty: the file mission_file, else the FMU's resources/scenario.mission, else the paper's attitude scenario
+        mission: String = string_parameter(""),
+        /// A file holding the mission as text, read when mission is empty: an absolute path, or a name in the FMU's resources folder
+        mission_file: String = string_parameter(""),
     }
 }
 
