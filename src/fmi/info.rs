@@ -21,6 +21,9 @@ pub struct ModelInfo {
     /// Whether the model computes directional derivatives
     /// ([`super::Model::directional_derivative`]; `providesDirectionalDerivative`).
     pub provides_directional_derivative: bool,
+    /// Whether the Co-Simulation interface declares them too (it does unless
+    /// [`ModelInfo::without_directional_derivative_in_co_simulation`]).
+    pub directional_derivative_in_co_simulation: bool,
     /// The exact dependencies of the outputs and state derivatives on the continuous states
     /// and inputs ([`ModelInfo::with_dependencies`]).
     pub dependencies: Option<Dependencies>,
@@ -54,6 +57,7 @@ impl ModelInfo {
             step_size,
             model_exchange: false,
             provides_directional_derivative: false,
+            directional_derivative_in_co_simulation: true,
             dependencies: None,
             identity: std::sync::OnceLock::new(),
             states: std::sync::OnceLock::new(),
@@ -70,6 +74,17 @@ impl ModelInfo {
     /// The model computes directional derivatives (`providesDirectionalDerivative="true"`).
     pub const fn with_directional_derivative(mut self) -> Self {
         self.provides_directional_derivative = true;
+        self
+    }
+
+    /// The directional derivatives are declared for Model Exchange only
+    /// (`providesDirectionalDerivative="false"` in `<CoSimulation>`): for a controller inside
+    /// an initialization loop of a system (sensors, guidance, autopilot, plant), where
+    /// OMSimulator 2.1.3, once every member of the loop declares directional derivatives in
+    /// Co-Simulation, solves the loop with partials by the parameters too, which no FMU here
+    /// gives (its knowns are the continuous states and the Real inputs).
+    pub const fn without_directional_derivative_in_co_simulation(mut self) -> Self {
+        self.directional_derivative_in_co_simulation = false;
         self
     }
 

@@ -39,7 +39,10 @@ pub(crate) fn xml_with_guid(info: &ModelInfo, guid: &str) -> String {
     );
     if info.model_exchange {
         let me = |a: Attributes| a.with("completedIntegratorStepNotNeeded", true);
-        x.empty("ModelExchange", interface(info, me));
+        x.empty(
+            "ModelExchange",
+            interface(info, info.provides_directional_derivative, me),
+        );
     }
     let cs = |a: Attributes| {
         a.with("canHandleVariableCommunicationStepSize", true)
@@ -47,7 +50,9 @@ pub(crate) fn xml_with_guid(info: &ModelInfo, guid: &str) -> String {
             .with("maxOutputDerivativeOrder", 0)
             .with("canRunAsynchronuously", false)
     };
-    x.empty("CoSimulation", interface(info, cs));
+    let derivatives =
+        info.provides_directional_derivative && info.directional_derivative_in_co_simulation;
+    x.empty("CoSimulation", interface(info, derivatives, cs));
     write_units(info, &mut x);
     x.start("LogCategories", Attributes::new());
     for severity in Severity::ALL {
@@ -82,8 +87,13 @@ pub(crate) fn xml_with_guid(info: &ModelInfo, guid: &str) -> String {
 }
 
 /// The attributes of an interface element: the identifier, the interface's own capability
-/// flags (`own`), then the flags both interfaces share.
-fn interface(info: &ModelInfo, own: impl FnOnce(Attributes) -> Attributes) -> Attributes {
+/// flags (`own`), then the flags both interfaces share, and whether it declares the
+/// directional derivatives (`derivatives`).
+fn interface(
+    info: &ModelInfo,
+    derivatives: bool,
+    own: impl FnOnce(Attributes) -> Attributes,
+) -> Attributes {
     let head = Attributes::new()
         .with("modelIdentifier", info.identifier)
         .with("needsExecutionTool", false);
@@ -92,10 +102,7 @@ fn interface(info: &ModelInfo, own: impl FnOnce(Attributes) -> Attributes) -> At
         .with("canNotUseMemoryManagementFunctions", true)
         .with("canGetAndSetFMUstate", true)
         .with("canSerializeFMUstate", true)
-        .with(
-            "providesDirectionalDerivative",
-            info.provides_directional_derivative,
-        )
+        .with("providesDirectionalDerivative", derivatives)
 }
 
 fn write_units(info: &ModelInfo, x: &mut XmlWriter) {

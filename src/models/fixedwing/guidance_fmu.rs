@@ -34,7 +34,8 @@ pub static INFO: ModelInfo = controller_info::<Progress, NX, NU, NY>(
     "Fixed-wing flight-path guidance by required acceleration (L1 look-ahead plus path curvature): load factor, bank error and airspeed commands",
     Variables::ALL,
     (0.0, 60.0, 0.01),
-);
+)
+.without_directional_derivative_in_co_simulation();
 
 /// The file in which an SSP's own copy of this FMU carries its path.
 pub const SCENARIO_FILE: &str = "scenario.path";

@@ -41,7 +41,8 @@ pub static INFO: ModelInfo = controller_info::<State, NX, NU, NY>(
     "Ducted-fan VTOL flight-path and velocity controller: flies a mission (takeoff, waypoints at a speed, hover, yaw, land, open attitude schedules) known beforehand, commanding pitch, roll, yaw and altitude",
     Variables::ALL,
     (0.0, 15.0, 0.01),
-);
+)
+.without_directional_derivative_in_co_simulation();
 
 /// The file in which an SSP's own copy of this FMU carries its mission.
 pub const SCENARIO_FILE: &str = "scenario.mission";
