@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FixedWingGuidance" instantiationToken="{5c7422e6-9951-f795-ede3-13f877cecafc}" description="Fixed-wing flight-path guidance by required acceleration (L1 look-ahead plus path curvature): load factor, bank error and airspeed commands" version="0.2.0" generationTool="flightfmu 0.2.0" variableNamingConvention="flat">
-  <CoSimulation modelIdentifier="FixedWingGuidance" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
+<fmiModelDescription fmiVersion="3.0" modelName="FixedWingGuidance" instantiationToken="{3508f837-9b7d-7ca3-8ad1-985d7d5af420}" description="Fixed-wing flight-path guidance by required acceleration (L1 look-ahead plus path curvature): load factor, bank error and airspeed commands" version="0.2.0" generationTool="flightfmu 0.2.0" variableNamingConvention="flat">
+  <ModelExchange modelIdentifier="FixedWingGuidance" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
+  <CoSimulation modelIdentifier="FixedWingGuidance" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
@@ -79,20 +80,20 @@
     <Float64 name="accel_d" valueReference="36" description="Required acceleration, down" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="23" dependencies=""/>
-    <Output valueReference="24" dependencies=""/>
+    <Output valueReference="23" dependencies="11 12 13 14 15 16 17 18 19 20 21 22"/>
+    <Output valueReference="24" dependencies="11 12 13 14 15 16 17 18 19 20 21 22"/>
     <Output valueReference="25" dependencies=""/>
-    <Output valueReference="26" dependencies=""/>
-    <Output valueReference="27" dependencies=""/>
-    <Output valueReference="28" dependencies=""/>
-    <Output valueReference="29" dependencies=""/>
-    <Output valueReference="30" dependencies=""/>
-    <Output valueReference="31" dependencies=""/>
-    <Output valueReference="32" dependencies=""/>
-    <Output valueReference="33" dependencies=""/>
-    <Output valueReference="34" dependencies=""/>
-    <Output valueReference="35" dependencies=""/>
-    <Output valueReference="36" dependencies=""/>
+    <Output valueReference="26" dependencies="11 12 13"/>
+    <Output valueReference="27" dependencies="11 12 13"/>
+    <Output valueReference="28" dependencies="11 12 13"/>
+    <Output valueReference="29" dependencies="11 12 13"/>
+    <Output valueReference="30" dependencies="11 12 13"/>
+    <Output valueReference="31" dependencies="11 12 13 14 15 16"/>
+    <Output valueReference="32" dependencies="11 12 13 14 15 16"/>
+    <Output valueReference="33" dependencies="11 12 13 14 15 16"/>
+    <Output valueReference="34" dependencies="11 12 13 14 15 16"/>
+    <Output valueReference="35" dependencies="11 12 13 14 15 16"/>
+    <Output valueReference="36" dependencies="11 12 13 14 15 16"/>
     <InitialUnknown valueReference="23" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
     <InitialUnknown valueReference="24" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
     <InitialUnknown valueReference="25" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>

@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="VtolGuidance" instantiationToken="{0baf747e-e5dc-1c87-8b78-9e94fadfeb1c}" description="Ducted-fan VTOL flight-path and velocity controller: flies a mission (takeoff, waypoints at a speed, hover, yaw, land, open attitude schedules) known beforehand, commanding pitch, roll, yaw and altitude" version="0.2.0" generationTool="flightfmu 0.2.0" variableNamingConvention="flat">
-  <CoSimulation modelIdentifier="VtolGuidance" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
+<fmiModelDescription fmiVersion="3.0" modelName="VtolGuidance" instantiationToken="{0ff20d14-28d2-ea92-ebfd-534f0aced8c1}" description="Ducted-fan VTOL flight-path and velocity controller: flies a mission (takeoff, waypoints at a speed, hover, yaw, land, open attitude schedules) known beforehand, commanding pitch, roll, yaw and altitude" version="0.2.0" generationTool="flightfmu 0.2.0" variableNamingConvention="flat">
+  <ModelExchange modelIdentifier="VtolGuidance" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
+  <CoSimulation modelIdentifier="VtolGuidance" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -17,6 +18,9 @@
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="m/s3">
+      <BaseUnit m="1" s="-3"/>
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
@@ -39,7 +43,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="15" stepSize="0.01"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="49" description="Simulation time" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="58" description="Simulation time" causality="independent" variability="continuous"/>
     <String name="mission" valueReference="0" description="The mission as text (takeoff, goto, hover, yaw, land, attitude and speed items; see the documentation). Empty: the file mission_file, else the FMU's resources/scenario.mission, else the paper's attitude scenario" causality="parameter" variability="fixed">
       <Start value=""/>
     </String>
@@ -93,21 +97,35 @@
     <Float64 name="distance_to_target" valueReference="46" description="Horizontal distance to the target position" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="vel_n_cmd" valueReference="47" description="Ground velocity command, north (0 in attitude items and on the ground)" causality="output" variability="continuous" initial="calculated" unit="m/s" displayUnit="km/h"/>
     <Float64 name="vel_e_cmd" valueReference="48" description="Ground velocity command, east" causality="output" variability="continuous" initial="calculated" unit="m/s" displayUnit="km/h"/>
+    <Float64 name="velocity_cmd_n" valueReference="49" description="The ground velocity command, north, as it follows the position loop (velocity_smoothing, max_accel)" causality="local" variability="continuous" initial="calculated" unit="m/s" displayUnit="km/h"/>
+    <Float64 name="velocity_cmd_e" valueReference="50" description="The ground velocity command, east" causality="local" variability="continuous" initial="calculated" unit="m/s" displayUnit="km/h"/>
+    <Float64 name="velocity_integral_n" valueReference="51" description="Integral of the velocity error times velocity_integral_gain, north (an acceleration)" causality="local" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="velocity_integral_e" valueReference="52" description="Integral of the velocity error times velocity_integral_gain, east" causality="local" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="der(velocity_cmd_n)" valueReference="53" description="Rate of velocity_cmd_n" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="49"/>
+    <Float64 name="der(velocity_cmd_e)" valueReference="54" description="Rate of velocity_cmd_e" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="50"/>
+    <Float64 name="der(velocity_integral_n)" valueReference="55" description="Rate of velocity_integral_n" causality="local" variability="continuous" initial="calculated" unit="m/s3" derivative="51"/>
+    <Float64 name="der(velocity_integral_e)" valueReference="56" description="Rate of velocity_integral_e" causality="local" variability="continuous" initial="calculated" unit="m/s3" derivative="52"/>
+    <Float64 name="der(h_cmd)" valueReference="57" description="Rate of the altitude command h_cmd" causality="local" variability="continuous" initial="calculated" unit="m/s" displayUnit="km/h" derivative="39"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="36" dependencies=""/>
-    <Output valueReference="37" dependencies=""/>
+    <Output valueReference="36" dependencies="29 30 32 33 35 49 50 51 52"/>
+    <Output valueReference="37" dependencies="29 30 32 33 35 49 50 51 52"/>
     <Output valueReference="38" dependencies=""/>
-    <Output valueReference="39" dependencies=""/>
-    <Output valueReference="40" dependencies=""/>
+    <Output valueReference="39" dependencies="39"/>
+    <Output valueReference="40" dependencies="39"/>
     <Output valueReference="41" dependencies=""/>
     <Output valueReference="42" dependencies=""/>
     <Output valueReference="43" dependencies=""/>
     <Output valueReference="44" dependencies=""/>
     <Output valueReference="45" dependencies=""/>
-    <Output valueReference="46" dependencies=""/>
-    <Output valueReference="47" dependencies=""/>
-    <Output valueReference="48" dependencies=""/>
+    <Output valueReference="46" dependencies="29 30"/>
+    <Output valueReference="47" dependencies="49"/>
+    <Output valueReference="48" dependencies="50"/>
+    <ContinuousStateDerivative valueReference="53" dependencies="29 30 49 50"/>
+    <ContinuousStateDerivative valueReference="54" dependencies="29 30 49 50"/>
+    <ContinuousStateDerivative valueReference="55" dependencies="32 49"/>
+    <ContinuousStateDerivative valueReference="56" dependencies="33 50"/>
+    <ContinuousStateDerivative valueReference="57" dependencies="39"/>
     <InitialUnknown valueReference="36" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
     <InitialUnknown valueReference="37" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
     <InitialUnknown valueReference="38" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
@@ -121,5 +139,14 @@
     <InitialUnknown valueReference="46" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
     <InitialUnknown valueReference="47" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
     <InitialUnknown valueReference="48" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
+    <InitialUnknown valueReference="49" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
+    <InitialUnknown valueReference="50" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
+    <InitialUnknown valueReference="51" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
+    <InitialUnknown valueReference="52" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
+    <InitialUnknown valueReference="53" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
+    <InitialUnknown valueReference="54" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
+    <InitialUnknown valueReference="55" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
+    <InitialUnknown valueReference="56" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
+    <InitialUnknown valueReference="57" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
   </ModelStructure>
 </fmiModelDescription>
