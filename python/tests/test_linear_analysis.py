@@ -311,6 +311,7 @@ def test_the_paper_systems_loops_are_every_plant_command(paper):
     assert all(f"{c}: Jacobians by fmi2GetDirectionalDerivative (exact)" in notes for c in components), notes
 
 
+@pytest.mark.parametrize("paper", ["DuctedFanPaperAttitude"], indirect=True)
 def test_the_ducted_fans_heave_predicts_its_response_to_a_small_gust_in_hover(paper):
     """The closed loop's heave pole (the altitude loop with the guidance's altitude command and
     the wind in it) against the response to a small downdraft, decay rate and frequency within
@@ -319,8 +320,6 @@ def test_the_ducted_fans_heave_predicts_its_response_to_a_small_gust_in_hover(pa
     -0.46 +- 1.46j, -0.30 +- 1.40j, -0.22 +- 1.21j), so no pole of its start predicts a
     response there (docs/linear-analysis.md)."""
     name, ssp, cl, components = paper
-    if name != "DuctedFanPaperAttitude":
-        pytest.skip("the F-16's poles do not last through the pull-up (docs/linear-analysis.md)")
     gust = ["Wind.gust_start=1", "Wind.gust_length=0.5", "Wind.gust_down=0.3"]
     base = run(ssp, stop=4.9, record=["DuctedFan.vel_d"], overrides=QUIET)["DuctedFan.vel_d"]
     moved = run(ssp, stop=4.9, record=["DuctedFan.vel_d"], overrides=QUIET + gust)["DuctedFan.vel_d"]
