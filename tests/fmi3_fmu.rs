@@ -13,7 +13,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
 use flightfmu::fmi::fmi3::ffi::*;
-use flightfmu::fmi::ModelInfo;
+use flightfmu::fmi::{Causality, ModelInfo};
 use flightfmu::models::FMUS;
 
 type InstantiateCs = unsafe extern "C" fn(
@@ -668,7 +668,11 @@ fn the_plants_adjoint_derivative_is_the_transposed_directional_one() {
         // air velocity component of 0, the ducted fan's body drag |u|^1.3 has partials that
         // are not all finite.
         for (wind, v) in [("wind_n", -2.0), ("wind_e", 1.5), ("wind_d", 0.7)] {
-            if let Some((vr, _)) = fmu.info.variable(wind) {
+            let input = fmu
+                .info
+                .variable(wind)
+                .filter(|(_, x)| x.causality == Causality::Input);
+            if let Some((vr, _)) = input {
                 assert_eq!(i.set(vr as u32, v), fmi3OK, "{id}: {}", i.last_message());
             }
         }
@@ -719,8 +723,9 @@ fn the_plants_adjoint_derivative_is_the_transposed_directional_one() {
                 adjoint[j]
             );
         }
+        // Wind's field depends on no state and no input (docs/model-exchange.md): J = 0.
         assert!(
-            columns.iter().flatten().any(|c| *c != 0.0),
+            id == "Wind" || columns.iter().flatten().any(|c| *c != 0.0),
             "{id}: J is not zero"
         );
         // And the directional derivative along a combination is that combination of columns.
