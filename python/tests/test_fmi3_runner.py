@@ -228,21 +228,21 @@ def test_the_linearizer_gives_the_fmi_2_loops_from_the_fmi_3_plant_under_the_fmi
 
 @pytest.mark.parametrize("system", ["F16PaperPath", "DuctedFanPaperAttitude"])
 def test_the_linearizer_gives_the_fmi_2_paper_systems_poles_from_the_fmi_3_ones(system):
-    """test_linear_analysis's paper systems (the components without Model Exchange held, as
-    Co-Simulation instances), FMI 3.0 against FMI 2.0."""
+    """test_linear_analysis's paper systems, every component Model Exchange (none held),
+    FMI 3.0 against FMI 2.0."""
     from flightfmu.linearize.closed_loop import analyze
     from test_linear_analysis import QUIET
 
     held = [c.name for c in read_ssd(swapped_dir(dist(f"{system}.ssp"))).components
             if zipfile.ZipFile(c.source).read("modelDescription.xml").count(b"<ModelExchange") == 0]
-    assert held
+    assert held == [], "every component of a paper system is Model Exchange"
     ours = analyze(dist(f"{system}.ssp"), QUIET, hold=held)
     theirs = analyze(dist3(f"{system}.ssp"), QUIET, hold=held)
     assert [p.derivatives.split(" ")[0] for p in theirs.wiring.parts] == \
         [p.derivatives.split(" ")[0].replace("fmi2", "fmi3") for p in ours.wiring.parts]
     a = np.array([p.eigenvalue for p in ours.poles])
     b = np.array([p.eigenvalue for p in theirs.poles])
-    print(f"{system} linearized ({', '.join(held)} held): largest FMI 2.0 vs 3.0 difference of a pole "
+    print(f"{system} linearized whole: largest FMI 2.0 vs 3.0 difference of a pole "
           f"{float(np.max(np.abs(a - b))):.3g}")
     np.testing.assert_allclose(b, a, rtol=1e-9, atol=1e-9)
 
