@@ -2,7 +2,7 @@
 //! version's business (a [`Sink`]: FMI 2.0's is `fmi2::logger`); which are delivered is
 //! decided here.
 
-use std::ffi::{CStr, CString};
+use std::ffi::{c_void, CStr, CString};
 
 /// The severity of a message; each has its log category.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -40,8 +40,19 @@ impl Severity {
 
 /// The importer's logger callback, as an FMI version calls it.
 pub trait Sink: Send {
-    fn write(&self, instance_name: &CStr, severity: Severity, category: &str, message: &str);
+    fn write(&self, instance_name: &CStr, severity: Severity, category: &CStr, message: &CStr);
 }
+
+/// An importer's logger callback `F` and the environment pointer it is handed back: each FMI
+/// version's [`Sink`] (`fmi2::logger`, `fmi3::logger`) is one, for its callback's type.
+pub struct Callback<F> {
+    pub function: F,
+    pub environment: *mut c_void,
+}
+
+// The environment pointer is the importer's, handed back to it unchanged; an instance may be
+// moved to another thread between calls, as the standards allow.
+unsafe impl<F: Send> Send for Callback<F> {}
 
 /// The importer's logger and which categories are on.
 pub struct Log {
@@ -62,6 +73,25 @@ impl Log {
         };
         log.switch_debug(|_| logging_on);
         log
+    }
+
+    /// The log of an instance whose importer gave `callback` (none: a log that goes nowhere).
+    pub fn to_callback<F: Send + 'static>(
+        callback: Option<F>,
+        environment: *mut c_void,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Self
+    where
+        Callback<F>: Sink,
+    {
+        let sink = callback.map(|function| {
+            Box::new(Callback {
+                function,
+                environment,
+            }) as Box<dyn Sink>
+        });
+        Log::new(sink, instance_name, logging_on)
     }
 
     /// A log that goes nowhere (for tests and tools that use a model directly).
@@ -112,7 +142,13 @@ impl Log {
     pub fn message(&self, severity: Severity, message: &str) {
         let Some(sink) = &self.sink else { return };
         if self.enabled[severity as usize] {
-            sink.write(&self.instance_name, severity, severity.category(), message);
+            let category = to_c_string(severity.category());
+            sink.write(
+                &self.instance_name,
+                severity,
+                &category,
+                &to_c_string(message),
+            );
         }
     }
 }

@@ -10,9 +10,11 @@
 pub mod declare;
 pub mod fmi2;
 pub mod fmi3;
+pub mod handle;
 pub mod info;
 pub mod instance;
 pub mod log;
+pub mod machine;
 pub mod model;
 pub mod platform;
 pub mod resources;

@@ -1,10 +1,11 @@
 //! The FMI 2.0 functions both interfaces share (FMI 2.0.4 section 2.1: instantiation, the
 //! experiment and initialization, get and set, FMU states, directional derivatives), generic
 //! over the model; `cosimulation.rs` and `model_exchange.rs` hold the functions of each
-//! interface. These three files are the only place where C pointers are touched. Every entry
-//! catches panics (they never cross into C: the instance goes to the fatal state and
-//! fmi2Fatal is returned) and checks every pointer it is given. [`crate::export_fmu!`]
-//! exports them under their C names.
+//! interface. These three files and `crate::fmi::handle` (what both versions share of the C
+//! boundary) are the only place where C pointers are touched. Every entry catches panics
+//! (they never cross into C: the instance goes to the fatal state and fmi2Fatal is returned)
+//! and checks every pointer it is given. [`crate::export_fmu!`] exports them under their C
+//! names.
 //!
 //! # Safety
 //! Each function takes its pointers as the FMI 2.0 standard defines them: NULL or valid for
@@ -12,58 +13,18 @@
 //! cannot be detected.
 #![allow(clippy::missing_safety_doc)]
 
-use std::any::Any;
-use std::ffi::{c_char, CStr, CString};
+use std::ffi::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use super::ffi::*;
-use super::instance::{allowed, ErrorStatus, Instance, Interface, Snapshot};
-use super::logger;
-use crate::fmi::log::Severity;
+use super::instance::{Fmi2, Instance, Interface};
+use crate::fmi::handle::{self, c_str, read_integer, read_real, read_string, Instantiation};
+pub(super) use crate::fmi::handle::{done, null, slice, slice_mut};
+use crate::fmi::log::Log;
+use crate::fmi::machine::ErrorStatus;
 use crate::fmi::model::Model;
 use crate::fmi::resources::Resources;
 use crate::fmi::values::Value;
-
-/// What an fmi2Component points to.
-struct Handle<M: Model> {
-    tag: u64,
-    instance: Instance<M>,
-    /// The FMU states this instance made (fmi2GetFMUstate, fmi2DeSerializeFMUstate) and has
-    /// not freed: fmi2FreeInstance frees them.
-    states: Vec<*mut StateHandle<M>>,
-}
-
-/// What an fmi2FMUstate points to.
-struct StateHandle<M: Model> {
-    tag: u64,
-    /// The instance that made it and frees it.
-    owner: *const Handle<M>,
-    snapshot: Snapshot<M>,
-}
-
-/// Tags that tell our pointers from foreign or mixed-up ones (another model's instance or
-/// another build's, an instance passed as a state): hashes of the model's GUID.
-fn instance_tag<M: Model>() -> u64 {
-    M::info().tag()
-}
-fn state_tag<M: Model>() -> u64 {
-    M::info().tag() ^ 0x57a7_e000_0000_0002
-}
-
-unsafe fn handle<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Handle<M>> {
-    let handle = (c as *mut Handle<M>).as_mut()?;
-    (handle.tag == instance_tag::<M>()).then_some(handle)
-}
-
-fn panic_message(panic: &(dyn Any + Send)) -> String {
-    if let Some(s) = panic.downcast_ref::<&str>() {
-        s.to_string()
-    } else if let Some(s) = panic.downcast_ref::<String>() {
-        s.clone()
-    } else {
-        "panic".to_string()
-    }
-}
 
 /// Runs `body` on the instance behind `c`, turning a panic into fmi2Fatal.
 pub(super) unsafe fn with_instance<M: Model>(
@@ -71,64 +32,7 @@ pub(super) unsafe fn with_instance<M: Model>(
     function: &'static str,
     body: impl FnOnce(&mut Instance<M>) -> Result<fmi2Status, ErrorStatus>,
 ) -> fmi2Status {
-    with_handle::<M>(c, function, |h| body(&mut h.instance))
-}
-
-/// [`with_instance`] for the functions that also need the instance's FMU states.
-unsafe fn with_handle<M: Model>(
-    c: fmi2Component,
-    function: &'static str,
-    body: impl FnOnce(&mut Handle<M>) -> Result<fmi2Status, ErrorStatus>,
-) -> fmi2Status {
-    // Without a valid instance there is no logger to explain this: only the status is left.
-    let Some(handle) = handle::<M>(c) else {
-        return fmi2Error;
-    };
-    let result = catch_unwind(AssertUnwindSafe(|| body(&mut *handle)));
-    match result {
-        Ok(Ok(status)) | Ok(Err(status)) => status,
-        Err(panic) => {
-            handle.instance.fatal(function, &panic_message(&*panic));
-            fmi2Fatal
-        }
-    }
-}
-
-pub(super) fn done(result: Result<(), ErrorStatus>) -> Result<fmi2Status, ErrorStatus> {
-    result.map(|()| fmi2OK)
-}
-
-/// A C array as a slice; `None` for a NULL pointer with a non-zero length.
-pub(super) unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
-    if n == 0 {
-        Some(&[])
-    } else if p.is_null() {
-        None
-    } else {
-        Some(std::slice::from_raw_parts(p, n))
-    }
-}
-
-pub(super) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
-    if n == 0 {
-        Some(&mut [])
-    } else if p.is_null() {
-        None
-    } else {
-        Some(std::slice::from_raw_parts_mut(p, n))
-    }
-}
-
-pub(super) fn null(instance: &Instance<impl Model>, function: &str, argument: &str) -> ErrorStatus {
-    instance.refuse(function, &format!("{argument} is NULL"))
-}
-
-unsafe fn c_str<'a>(p: fmi2String) -> Option<&'a str> {
-    if p.is_null() {
-        None
-    } else {
-        CStr::from_ptr(p).to_str().ok()
-    }
+    handle::with_instance(c, function, body)
 }
 
 pub fn get_types_platform() -> *const c_char {
@@ -159,68 +63,35 @@ pub unsafe fn instantiate<M: Model>(
         }
         let (callback, environment) = (functions.logger, functions.componentEnvironment);
         let name = c_str(instance_name).unwrap_or("");
-        let log = logger::log(callback, environment, name, logging_on != fmi2False);
-        let refuse = |message: String| {
-            log.message(Severity::Error, &format!("fmi2Instantiate: {message}"));
-            std::ptr::null_mut()
-        };
-        let info = M::info();
-        if name.trim().is_empty() {
-            return refuse("instanceName must be a non-empty string".into());
-        }
-        let interface = if fmu_type == fmi2CoSimulation {
-            Interface::CoSimulation
-        } else if fmu_type == fmi2ModelExchange && info.model_exchange {
-            Interface::ModelExchange
-        } else if fmu_type == fmi2ModelExchange {
-            return refuse(format!(
-                "{} implements Co-Simulation only (fmuType = fmi2ModelExchange); instantiate it with fmi2CoSimulation",
-                info.identifier
-            ));
-        } else {
-            return refuse(format!(
-                "fmuType = {fmu_type} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
-            ));
-        };
-        let expected = info.guid();
-        match c_str(guid) {
-            Some(g) if g == expected => {}
-            g => {
-                return refuse(format!(
-                    "GUID {} does not match this binary's {expected}: the modelDescription.xml is not this FMU's",
-                    g.unwrap_or("(NULL)")
-                ))
-            }
-        }
-        log.event(&format!(
-            "instantiated {} {expected} for {interface:?}",
-            info.identifier
-        ));
-        let handle = Box::new(Handle {
-            tag: instance_tag::<M>(),
-            instance: Instance::<M>::of(
-                interface,
-                log,
-                Resources::from_location(c_str(resource_location)),
-            ),
-            states: Vec::new(),
-        });
-        Box::into_raw(handle) as fmi2Component
+        handle::instantiate::<M, Fmi2>(Instantiation {
+            function: "fmi2Instantiate",
+            name,
+            log: Log::to_callback(callback, environment, name, logging_on != fmi2False),
+            interface: &|info| {
+                if fmu_type == fmi2CoSimulation {
+                    Ok(Interface::CoSimulation)
+                } else if fmu_type == fmi2ModelExchange && info.model_exchange {
+                    Ok(Interface::ModelExchange)
+                } else if fmu_type == fmi2ModelExchange {
+                    Err(format!(
+                        "{} implements Co-Simulation only (fmuType = fmi2ModelExchange); instantiate it with fmi2CoSimulation",
+                        info.identifier
+                    ))
+                } else {
+                    Err(format!(
+                        "fmuType = {fmu_type} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
+                    ))
+                }
+            },
+            token: ("GUID", c_str(guid)),
+            resources: &|| Resources::from_location(c_str(resource_location)),
+        })
     }));
     result.unwrap_or(std::ptr::null_mut())
 }
 
 pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
-    if handle::<M>(c).is_some() {
-        let _ = catch_unwind(AssertUnwindSafe(|| {
-            let mut handle = Box::from_raw(c as *mut Handle<M>);
-            handle.tag = 0;
-            for state in handle.states.drain(..) {
-                drop_state(state);
-            }
-            drop(handle);
-        }));
-    }
+    handle::free_instance::<M, Fmi2>(c)
 }
 
 pub unsafe fn set_debug_logging<M: Model>(
@@ -229,20 +100,7 @@ pub unsafe fn set_debug_logging<M: Model>(
     n_categories: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    const F: &str = "fmi2SetDebugLogging";
-    with_instance::<M>(c, F, |i| {
-        let Some(pointers) = slice(categories, n_categories) else {
-            return Err(null(i, F, "categories"));
-        };
-        let mut names = Vec::with_capacity(pointers.len());
-        for &p in pointers {
-            match c_str(p) {
-                Some(name) => names.push(name),
-                None => return Err(i.refuse(F, "a category is NULL or not UTF-8")),
-            }
-        }
-        done(i.set_debug_logging(logging_on != fmi2False, &names))
-    })
+    handle::set_debug_logging::<M, Fmi2>(c, logging_on != fmi2False, n_categories, categories)
 }
 
 pub unsafe fn setup_experiment<M: Model>(
@@ -284,8 +142,7 @@ pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
 unsafe fn get<M: Model, T>(
     c: fmi2Component,
     function: &'static str,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
+    (vr, nvr): (*const fmi2ValueReference, usize),
     value: *mut T,
     read: impl FnMut(&Value) -> Option<T>,
 ) -> fmi2Status {
@@ -306,10 +163,7 @@ pub unsafe fn get_real<M: Model>(
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    get::<M, _>(c, "fmi2GetReal", vr, nvr, value, |v| match v {
-        Value::Real(r) => Some(*r),
-        _ => None,
-    })
+    get::<M, _>(c, "fmi2GetReal", (vr, nvr), value, read_real)
 }
 
 pub unsafe fn get_integer<M: Model>(
@@ -318,10 +172,7 @@ pub unsafe fn get_integer<M: Model>(
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    get::<M, _>(c, "fmi2GetInteger", vr, nvr, value, |v| match v {
-        Value::Integer(i) => Some(*i),
-        _ => None,
-    })
+    get::<M, _>(c, "fmi2GetInteger", (vr, nvr), value, read_integer)
 }
 
 pub unsafe fn get_boolean<M: Model>(
@@ -330,7 +181,7 @@ pub unsafe fn get_boolean<M: Model>(
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    get::<M, _>(c, "fmi2GetBoolean", vr, nvr, value, |v| match v {
+    get::<M, _>(c, "fmi2GetBoolean", (vr, nvr), value, |v| match v {
         Value::Boolean(b) => Some(if *b { fmi2True } else { fmi2False }),
         _ => None,
     })
@@ -343,17 +194,13 @@ pub unsafe fn get_string<M: Model>(
     nvr: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    get::<M, _>(c, "fmi2GetString", vr, nvr, value, |v| match v {
-        Value::String(s) => Some(s.as_ptr()),
-        _ => None,
-    })
+    get::<M, _>(c, "fmi2GetString", (vr, nvr), value, read_string)
 }
 
 unsafe fn set<M: Model, T: Copy>(
     c: fmi2Component,
     function: &'static str,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
+    (vr, nvr): (*const fmi2ValueReference, usize),
     value: *const T,
     convert: impl Fn(T) -> Result<Value, String>,
 ) -> fmi2Status {
@@ -364,15 +211,7 @@ unsafe fn set<M: Model, T: Copy>(
         let Some(inputs) = slice(value, nvr) else {
             return Err(null(i, function, "value[]"));
         };
-        let mut values = Vec::with_capacity(nvr);
-        for (vr, &v) in vrs.iter().zip(inputs) {
-            match convert(v) {
-                Ok(v) => values.push(v),
-                Err(message) => {
-                    return Err(i.refuse(function, &format!("value reference {vr}: {message}")))
-                }
-            }
-        }
+        let values = handle::values(i, function, vrs, inputs, convert)?;
         done(i.set(function, vrs, values))
     })
 }
@@ -383,7 +222,7 @@ pub unsafe fn set_real<M: Model>(
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    set::<M, _>(c, "fmi2SetReal", vr, nvr, value, |v| Ok(Value::Real(v)))
+    set::<M, _>(c, "fmi2SetReal", (vr, nvr), value, |v| Ok(Value::Real(v)))
 }
 
 pub unsafe fn set_integer<M: Model>(
@@ -392,7 +231,7 @@ pub unsafe fn set_integer<M: Model>(
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    set::<M, _>(c, "fmi2SetInteger", vr, nvr, value, |v| {
+    set::<M, _>(c, "fmi2SetInteger", (vr, nvr), value, |v| {
         Ok(Value::Integer(v))
     })
 }
@@ -403,7 +242,7 @@ pub unsafe fn set_boolean<M: Model>(
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    set::<M, _>(c, "fmi2SetBoolean", vr, nvr, value, |v| {
+    set::<M, _>(c, "fmi2SetBoolean", (vr, nvr), value, |v| {
         Ok(Value::Boolean(v != fmi2False))
     })
 }
@@ -414,95 +253,23 @@ pub unsafe fn set_string<M: Model>(
     nvr: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    set::<M, _>(c, "fmi2SetString", vr, nvr, value, |p| {
-        if p.is_null() {
-            return Err("the string is NULL".into());
-        }
-        let s = CStr::from_ptr(p);
-        s.to_str()
-            .map_err(|_| "the string is not UTF-8".to_string())?;
-        Ok(Value::String(CString::from(s)))
+    set::<M, _>(c, "fmi2SetString", (vr, nvr), value, |p| {
+        handle::string_value(p)
     })
 }
 
-unsafe fn state_handle<'a, M: Model>(state: fmi2FMUstate) -> Option<&'a mut StateHandle<M>> {
-    let handle = (state as *mut StateHandle<M>).as_mut()?;
-    (handle.tag == state_tag::<M>()).then_some(handle)
-}
-
-/// Stores `snapshot` in `*state`: over the one there, or in a new one that `owner` keeps.
-unsafe fn put_state<M: Model>(
-    owner: &mut Handle<M>,
-    state: *mut fmi2FMUstate,
-    snapshot: Snapshot<M>,
-) {
-    match state_handle::<M>(*state) {
-        Some(existing) => existing.snapshot = snapshot,
-        None => {
-            let new = Box::into_raw(Box::new(StateHandle {
-                tag: state_tag::<M>(),
-                owner: owner as *const Handle<M>,
-                snapshot,
-            }));
-            owner.states.push(new);
-            *state = new as fmi2FMUstate;
-        }
-    }
-}
-
-unsafe fn drop_state<M: Model>(state: *mut StateHandle<M>) {
-    let mut state = Box::from_raw(state);
-    state.tag = 0;
-    drop(state);
-}
+// The FMU states (FMI 2.0.4 section 2.1.8): `crate::fmi::handle`'s, in FMI 2.0's names.
 
 pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    const F: &str = "fmi2GetFMUstate";
-    with_handle::<M>(c, F, |h| {
-        h.instance.expect(F, allowed::ALIVE)?;
-        if state.is_null() {
-            return Err(null(&h.instance, F, "FMUstate"));
-        }
-        let snapshot = h.instance.snapshot();
-        put_state(h, state, snapshot);
-        Ok(fmi2OK)
-    })
+    handle::get_fmu_state::<M, Fmi2>(c, state)
 }
 
 pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    const F: &str = "fmi2SetFMUstate";
-    with_instance::<M>(c, F, |i| {
-        i.expect(F, allowed::ALIVE)?;
-        let Some(saved) = state_handle::<M>(state) else {
-            return Err(i.refuse(F, "FMUstate is NULL or not a state of this FMU"));
-        };
-        i.restore(&saved.snapshot).map_err(|m| i.refuse(F, &m))?;
-        Ok(fmi2OK)
-    })
+    handle::set_fmu_state::<M, Fmi2>(c, state)
 }
 
 pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    const F: &str = "fmi2FreeFMUstate";
-    with_handle::<M>(c, F, |h| {
-        h.instance.expect(F, allowed::ALIVE)?;
-        if state.is_null() || (*state).is_null() {
-            return Ok(fmi2OK); // nothing to free
-        }
-        let Some(saved) = state_handle::<M>(*state) else {
-            return Err(h.instance.refuse(F, "FMUstate is not a state of this FMU"));
-        };
-        if !std::ptr::eq(saved.owner, h) {
-            return Err(h.instance.refuse(
-                F,
-                "the FMU state was made by another instance: free it with that one",
-            ));
-        }
-        let pointer = *state as *mut StateHandle<M>;
-        h.states.retain(|&p| p != pointer);
-        drop_state(pointer);
-        *state = std::ptr::null_mut();
-        Ok(fmi2OK)
-    })
+    handle::free_fmu_state::<M, Fmi2>(c, state)
 }
 
 pub unsafe fn serialized_fmu_state_size<M: Model>(
@@ -510,21 +277,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    const F: &str = "fmi2SerializedFMUstateSize";
-    with_instance::<M>(c, F, |i| {
-        i.expect(F, allowed::ALIVE)?;
-        let Some(saved) = state_handle::<M>(state) else {
-            return Err(i.refuse(F, "FMUstate is NULL or not a state of this FMU"));
-        };
-        let Some(size) = size.as_mut() else {
-            return Err(null(i, F, "size"));
-        };
-        *size = i
-            .serialize(&saved.snapshot)
-            .map_err(|e| i.refuse(F, &e))?
-            .len();
-        Ok(fmi2OK)
-    })
+    handle::serialized_fmu_state_size::<M, Fmi2>(c, state, size)
 }
 
 pub unsafe fn serialize_fmu_state<M: Model>(
@@ -533,28 +286,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     bytes: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    const F: &str = "fmi2SerializeFMUstate";
-    with_instance::<M>(c, F, |i| {
-        i.expect(F, allowed::ALIVE)?;
-        let Some(saved) = state_handle::<M>(state) else {
-            return Err(i.refuse(F, "FMUstate is NULL or not a state of this FMU"));
-        };
-        let serialized = i.serialize(&saved.snapshot).map_err(|e| i.refuse(F, &e))?;
-        if size != serialized.len() {
-            return Err(i.refuse(
-                F,
-                &format!(
-                    "size = {size}, but the state takes {} bytes (fmi2SerializedFMUstateSize)",
-                    serialized.len()
-                ),
-            ));
-        }
-        let Some(out) = slice_mut(bytes as *mut u8, size) else {
-            return Err(null(i, F, "serializedState"));
-        };
-        out.copy_from_slice(&serialized);
-        Ok(fmi2OK)
-    })
+    handle::serialize_fmu_state::<M, Fmi2>(c, state, bytes as *mut u8, size)
 }
 
 pub unsafe fn deserialize_fmu_state<M: Model>(
@@ -563,23 +295,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    const F: &str = "fmi2DeSerializeFMUstate";
-    with_handle::<M>(c, F, |h| {
-        h.instance.expect(F, allowed::ALIVE)?;
-        let Some(serialized) = slice(bytes as *const u8, size) else {
-            return Err(null(&h.instance, F, "serializedState"));
-        };
-        if state.is_null() {
-            return Err(null(&h.instance, F, "FMUstate"));
-        }
-        match h.instance.deserialize(serialized) {
-            Ok(snapshot) => {
-                put_state(h, state, snapshot);
-                Ok(fmi2OK)
-            }
-            Err(message) => Err(h.instance.refuse(F, &format!("refused: {message}"))),
-        }
-    })
+    handle::deserialize_fmu_state::<M, Fmi2>(c, bytes as *const u8, size, state)
 }
 
 /// fmi2GetDirectionalDerivative, its two reference arrays each as (pointer, length): `dvKnown`
@@ -605,6 +321,6 @@ pub unsafe fn get_directional_derivative<M: Model>(
         let Some(out) = slice_mut(dv_unknown, n_unknowns) else {
             return Err(null(i, F, "dvUnknown[]"));
         };
-        done(i.directional_derivative(unknowns, knowns, seed, out))
+        done(i.directional_derivative(F, unknowns, knowns, seed, out))
     })
 }

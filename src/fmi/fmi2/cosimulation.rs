@@ -4,7 +4,9 @@
 
 use super::common::{done, null, with_instance};
 use super::ffi::*;
-use super::instance::{allowed, Instance, Interface};
+use super::instance::{allowed, Fmi2, Instance, Interface};
+use crate::fmi::handle;
+use crate::fmi::machine::Version;
 use crate::fmi::model::Model;
 
 pub unsafe fn set_real_input_derivatives<M: Model>(
@@ -17,7 +19,7 @@ pub unsafe fn set_real_input_derivatives<M: Model>(
     const F: &str = "fmi2SetRealInputDerivatives";
     with_instance::<M>(c, F, |i| {
         i.expect_interface(F, Interface::CoSimulation)?;
-        i.expect(F, allowed::SET)?;
+        i.expect(F, &Fmi2::SET)?;
         Err(i.refuse(
             F,
             "this FMU holds its inputs constant over a step (canInterpolateInputs = false)",
@@ -32,15 +34,7 @@ pub unsafe fn get_real_output_derivatives<M: Model>(
     _order: *const fmi2Integer,
     _value: *mut fmi2Real,
 ) -> fmi2Status {
-    const F: &str = "fmi2GetRealOutputDerivatives";
-    with_instance::<M>(c, F, |i| {
-        i.expect_interface(F, Interface::CoSimulation)?;
-        i.expect(F, allowed::OUTPUT_DERIVATIVES)?;
-        Err(i.refuse(
-            F,
-            "this FMU provides no output derivatives (maxOutputDerivativeOrder = 0)",
-        ))
-    })
+    handle::no_output_derivatives::<M, Fmi2>(c, "fmi2GetRealOutputDerivatives")
 }
 
 pub unsafe fn do_step<M: Model>(

@@ -3,9 +3,10 @@
 //! are in `common.rs`.
 #![allow(clippy::missing_safety_doc)]
 
-use super::common::{done, null, slice, slice_mut, with_instance};
+use super::common::{done, null, with_instance};
 use super::ffi::*;
-use super::instance::{ErrorStatus, Instance};
+use super::instance::{ErrorStatus, Fmi2, Instance};
+use crate::fmi::handle;
 use crate::fmi::model::Model;
 
 pub unsafe fn enter_event_mode<M: Model>(c: fmi2Component) -> fmi2Status {
@@ -47,19 +48,12 @@ pub unsafe fn completed_integrator_step<M: Model>(
     enter_event_mode: *mut fmi2Boolean,
     terminate_simulation: *mut fmi2Boolean,
 ) -> fmi2Status {
-    const F: &str = "fmi2CompletedIntegratorStep";
-    with_instance::<M>(c, F, |i| {
-        let Some(enter) = enter_event_mode.as_mut() else {
-            return Err(null(i, F, "enterEventMode"));
-        };
-        let Some(terminate) = terminate_simulation.as_mut() else {
-            return Err(null(i, F, "terminateSimulation"));
-        };
-        let (event, end) = i.completed_integrator_step()?;
-        *enter = if event { fmi2True } else { fmi2False };
-        *terminate = if end { fmi2True } else { fmi2False };
-        Ok(fmi2OK)
-    })
+    handle::completed_integrator_step::<M, Fmi2, _>(
+        c,
+        enter_event_mode,
+        terminate_simulation,
+        |b| if b { fmi2True } else { fmi2False },
+    )
 }
 
 pub unsafe fn set_time<M: Model>(c: fmi2Component, time: fmi2Real) -> fmi2Status {
@@ -71,30 +65,18 @@ pub unsafe fn set_continuous_states<M: Model>(
     x: *const fmi2Real,
     nx: usize,
 ) -> fmi2Status {
-    const F: &str = "fmi2SetContinuousStates";
-    with_instance::<M>(c, F, |i| {
-        let Some(x) = slice(x, nx) else {
-            return Err(null(i, F, "x[]"));
-        };
-        done(i.set_continuous_states(x))
-    })
+    handle::set_continuous_states::<M, Fmi2>(c, "x[]", x, nx)
 }
 
 /// The ME functions that fill an array of the states' length: `body` with the slice.
 unsafe fn states_out<M: Model>(
     c: fmi2Component,
-    function: &'static str,
-    argument: &str,
+    names: (&str, &str),
     p: *mut fmi2Real,
     n: usize,
     body: impl FnOnce(&mut Instance<M>, &mut [f64]) -> Result<(), ErrorStatus>,
 ) -> fmi2Status {
-    with_instance::<M>(c, function, |i| {
-        let Some(out) = slice_mut(p, n) else {
-            return Err(null(i, function, argument));
-        };
-        done(body(i, out))
-    })
+    handle::states_out(c, names, p, n, body)
 }
 
 pub unsafe fn get_derivatives<M: Model>(
@@ -104,8 +86,7 @@ pub unsafe fn get_derivatives<M: Model>(
 ) -> fmi2Status {
     states_out::<M>(
         c,
-        "fmi2GetDerivatives",
-        "derivatives[]",
+        ("fmi2GetDerivatives", "derivatives[]"),
         derivatives,
         nx,
         |i, dx| i.get_derivatives(dx),
@@ -119,8 +100,7 @@ pub unsafe fn get_event_indicators<M: Model>(
 ) -> fmi2Status {
     states_out::<M>(
         c,
-        "fmi2GetEventIndicators",
-        "eventIndicators[]",
+        ("fmi2GetEventIndicators", "eventIndicators[]"),
         indicators,
         ni,
         |i, z| i.get_event_indicators(z.len()),
@@ -132,7 +112,7 @@ pub unsafe fn get_continuous_states<M: Model>(
     x: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
-    states_out::<M>(c, "fmi2GetContinuousStates", "x[]", x, nx, |i, x| {
+    states_out::<M>(c, ("fmi2GetContinuousStates", "x[]"), x, nx, |i, x| {
         i.get_continuous_states(x)
     })
 }
@@ -144,8 +124,7 @@ pub unsafe fn get_nominals_of_continuous_states<M: Model>(
 ) -> fmi2Status {
     states_out::<M>(
         c,
-        "fmi2GetNominalsOfContinuousStates",
-        "x_nominal[]",
+        ("fmi2GetNominalsOfContinuousStates", "x_nominal[]"),
         nominals,
         nx,
         |i, n| i.get_nominals(n),

@@ -4,7 +4,8 @@
 
 use super::common::{flag, not_provided, null, with_instance};
 use super::ffi::*;
-use super::instance::{allowed, Interface};
+use super::instance::{Fmi3, Interface};
+use crate::fmi::handle;
 use crate::fmi::model::Model;
 
 /// fmi3EnterStepMode: only after Event Mode, which this Co-Simulation FMU does not have
@@ -28,15 +29,7 @@ pub unsafe fn get_output_derivatives<M: Model>(
     _values: *mut fmi3Float64,
     _n_values: usize,
 ) -> fmi3Status {
-    const F: &str = "fmi3GetOutputDerivatives";
-    with_instance::<M>(c, F, |i| {
-        i.expect_interface(F, Interface::CoSimulation)?;
-        i.expect(F, allowed::OUTPUT_DERIVATIVES)?;
-        Err(i.refuse(
-            F,
-            "this FMU provides no output derivatives (maxOutputDerivativeOrder = 0)",
-        ))
-    })
+    handle::no_output_derivatives::<M, Fmi3>(c, "fmi3GetOutputDerivatives")
 }
 
 /// fmi3DoStep: the step is always done whole (no event, no early return, never the end).

@@ -4,9 +4,10 @@
 //! Co-Simulation one.
 #![allow(clippy::missing_safety_doc)]
 
-use super::common::{done, flag, null, slice, slice_mut, with_instance};
+use super::common::{done, flag, null, with_instance};
 use super::ffi::*;
-use super::instance::{ErrorStatus, Instance};
+use super::instance::{ErrorStatus, Fmi3, Instance};
+use crate::fmi::handle;
 use crate::fmi::model::Model;
 
 pub unsafe fn enter_continuous_time_mode<M: Model>(c: fmi3Instance) -> fmi3Status {
@@ -71,19 +72,7 @@ pub unsafe fn completed_integrator_step<M: Model>(
     enter_event_mode: *mut fmi3Boolean,
     terminate_simulation: *mut fmi3Boolean,
 ) -> fmi3Status {
-    const F: &str = "fmi3CompletedIntegratorStep";
-    with_instance::<M>(c, F, |i| {
-        let Some(enter) = enter_event_mode.as_mut() else {
-            return Err(null(i, F, "enterEventMode"));
-        };
-        let Some(terminate) = terminate_simulation.as_mut() else {
-            return Err(null(i, F, "terminateSimulation"));
-        };
-        let (event, end) = i.completed_integrator_step()?;
-        *enter = flag(event);
-        *terminate = flag(end);
-        Ok(fmi3OK)
-    })
+    handle::completed_integrator_step::<M, Fmi3, _>(c, enter_event_mode, terminate_simulation, flag)
 }
 
 pub unsafe fn set_time<M: Model>(c: fmi3Instance, time: fmi3Float64) -> fmi3Status {
@@ -95,30 +84,18 @@ pub unsafe fn set_continuous_states<M: Model>(
     x: *const fmi3Float64,
     nx: usize,
 ) -> fmi3Status {
-    const F: &str = "fmi3SetContinuousStates";
-    with_instance::<M>(c, F, |i| {
-        let Some(x) = slice(x, nx) else {
-            return Err(null(i, F, "continuousStates[]"));
-        };
-        done(i.set_continuous_states(x))
-    })
+    handle::set_continuous_states::<M, Fmi3>(c, "continuousStates[]", x, nx)
 }
 
 /// The ME functions that fill an array of the states' length: `body` with the slice.
 unsafe fn states_out<M: Model>(
     c: fmi3Instance,
-    function: &'static str,
-    argument: &str,
+    names: (&str, &str),
     p: *mut fmi3Float64,
     n: usize,
     body: impl FnOnce(&mut Instance<M>, &mut [f64]) -> Result<(), ErrorStatus>,
 ) -> fmi3Status {
-    with_instance::<M>(c, function, |i| {
-        let Some(out) = slice_mut(p, n) else {
-            return Err(null(i, function, argument));
-        };
-        done(body(i, out))
-    })
+    handle::states_out(c, names, p, n, body)
 }
 
 pub unsafe fn get_continuous_state_derivatives<M: Model>(
@@ -128,8 +105,7 @@ pub unsafe fn get_continuous_state_derivatives<M: Model>(
 ) -> fmi3Status {
     states_out::<M>(
         c,
-        "fmi3GetContinuousStateDerivatives",
-        "derivatives[]",
+        ("fmi3GetContinuousStateDerivatives", "derivatives[]"),
         derivatives,
         nx,
         |i, dx| i.get_derivatives(dx),
@@ -143,8 +119,7 @@ pub unsafe fn get_event_indicators<M: Model>(
 ) -> fmi3Status {
     states_out::<M>(
         c,
-        "fmi3GetEventIndicators",
-        "eventIndicators[]",
+        ("fmi3GetEventIndicators", "eventIndicators[]"),
         indicators,
         ni,
         |i, z| i.get_event_indicators(z.len()),
@@ -158,8 +133,7 @@ pub unsafe fn get_continuous_states<M: Model>(
 ) -> fmi3Status {
     states_out::<M>(
         c,
-        "fmi3GetContinuousStates",
-        "continuousStates[]",
+        ("fmi3GetContinuousStates", "continuousStates[]"),
         x,
         nx,
         |i, x| i.get_continuous_states(x),
@@ -173,8 +147,7 @@ pub unsafe fn get_nominals_of_continuous_states<M: Model>(
 ) -> fmi3Status {
     states_out::<M>(
         c,
-        "fmi3GetNominalsOfContinuousStates",
-        "nominals[]",
+        ("fmi3GetNominalsOfContinuousStates", "nominals[]"),
         nominals,
         nx,
         |i, n| i.get_nominals(n),
