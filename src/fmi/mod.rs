@@ -8,6 +8,7 @@
 //! [`Log`], and the platforms.
 
 pub mod declare;
+pub mod describe;
 pub mod fmi2;
 pub mod fmi3;
 pub mod handle;

@@ -1,9 +1,8 @@
 //! The FMI 2.0 `modelDescription.xml` of a model, written from its [`ModelInfo`] (the
 //! variables, units and metadata, version-neutral in [`crate::fmi`]).
 
-use crate::fmi::log::Severity;
-use crate::fmi::units::unit;
-use crate::fmi::{structure, Causality, ModelInfo, Start, Variability, Variable};
+use crate::fmi::describe::{self, initial, start_text};
+use crate::fmi::{structure, ModelInfo, Variable};
 use crate::xml::{Attributes, XmlWriter};
 
 /// The description of the model of `info`, with its GUID.
@@ -11,31 +10,12 @@ pub fn model_description(info: &ModelInfo) -> String {
     xml_with_guid(info, info.guid())
 }
 
-/// The description of each log category (the categories are [`Severity`]'s).
-fn category_description(severity: Severity) -> &'static str {
-    match severity {
-        Severity::Event => "Initialization, trim results, resets",
-        Severity::Warning => "Messages with status fmi2Warning",
-        Severity::Discard => "Messages with status fmi2Discard",
-        Severity::Error => "Messages with status fmi2Error: wrong calls, bad values, failed steps",
-        Severity::Fatal => "Messages with status fmi2Fatal: internal errors",
-    }
-}
-
 pub(crate) fn xml_with_guid(info: &ModelInfo, guid: &str) -> String {
     let mut x = XmlWriter::new();
-    let version = env!("CARGO_PKG_VERSION");
+    let root = describe::root(info, "2.0", ("guid", guid));
     x.start(
         "fmiModelDescription",
-        Attributes::new()
-            .with("fmiVersion", "2.0")
-            .with("modelName", info.identifier)
-            .with("guid", guid)
-            .with("description", info.description)
-            .with("version", version)
-            .with("generationTool", format!("flightfmu {version}"))
-            .with("variableNamingConvention", "flat")
-            .with("numberOfEventIndicators", 0),
+        root.with("numberOfEventIndicators", 0),
     );
     if info.model_exchange {
         let me = |a: Attributes| a.with("completedIntegratorStepNotNeeded", true);
@@ -48,32 +28,10 @@ pub(crate) fn xml_with_guid(info: &ModelInfo, guid: &str) -> String {
             .with("canRunAsynchronuously", false)
     };
     x.empty("CoSimulation", interface(info, cs));
-    crate::fmi::units::write_definitions(info, &mut x);
-    x.start("LogCategories", Attributes::new());
-    for severity in Severity::ALL {
-        x.empty(
-            "Category",
-            Attributes::new()
-                .with("name", severity.category())
-                .with("description", category_description(severity)),
-        );
-    }
-    x.end();
-    x.empty(
-        "DefaultExperiment",
-        Attributes::new()
-            .with("startTime", info.start_time)
-            .with("stopTime", info.stop_time)
-            .with("stepSize", info.step_size),
-    );
+    describe::write_metadata(info, &mut x, "fmi2");
     x.start("ModelVariables", Attributes::new());
-    for (i, v) in info.variables.iter().enumerate() {
-        let state = v.state_name().map(|x| {
-            info.variable(x)
-                .expect("a derivative names an existing variable")
-                .0
-        });
-        write_variable(&mut x, i, v, state);
+    for (vr, v, state) in describe::variables(info) {
+        write_variable(&mut x, vr, v, state);
     }
     x.end();
     write_structure(info, &mut x);
@@ -152,17 +110,8 @@ fn write_variable(x: &mut XmlWriter, vr: usize, v: &Variable, state: Option<usiz
             .with("variability", v.variability.name())
             .with_some("initial", initial(v)),
     );
-    let unit_name = (!v.unit.is_empty()).then_some(v.unit);
-    let start = v.has_start().then(|| match v.start_value() {
-        Start::Real(r) => format!("{r}"),
-        Start::Integer(i) => format!("{i}"),
-        Start::Boolean(b) => format!("{b}"),
-        Start::String(s) => s.to_string(),
-    });
-    let display_unit = unit_name
-        .and_then(unit)
-        .and_then(|u| u.display)
-        .map(|(name, _)| name);
+    let (unit_name, display_unit) = describe::units(v);
+    let start = v.has_start().then(|| start_text(&v.start_value()));
     x.empty(
         v.start.type_name(),
         Attributes::new()
@@ -175,15 +124,4 @@ fn write_variable(x: &mut XmlWriter, vr: usize, v: &Variable, state: Option<usiz
             .with_some("derivative", state.map(|s| s + 1)),
     );
     x.end();
-}
-
-/// FMI 2.0's `initial` where it is not the default.
-fn initial(v: &Variable) -> Option<&'static str> {
-    match (v.causality, v.variability) {
-        // The defaults: exact (parameters, constants) or none (inputs).
-        (Causality::Parameter | Causality::Input, _) | (_, Variability::Constant) => None,
-        (Causality::Output | Causality::CalculatedParameter | Causality::Local, _) => {
-            Some("calculated")
-        }
-    }
 }

@@ -4,9 +4,8 @@
 //! one independent variable, after them ([`super::time_reference`]), and the
 //! `<ModelStructure>` by value reference.
 
-use crate::fmi::log::Severity;
-use crate::fmi::units::unit;
-use crate::fmi::{structure, Causality, ModelInfo, Start, Variability, Variable};
+use crate::fmi::describe::{self, initial, start_text};
+use crate::fmi::{structure, ModelInfo, Start, Variable};
 use crate::xml::{Attributes, XmlWriter};
 
 /// The FMI 3.0 description of the model of `info`, with its instantiation token.
@@ -14,32 +13,12 @@ pub fn model_description(info: &ModelInfo) -> String {
     xml_with_token(info, info.instantiation_token())
 }
 
-fn category_description(severity: Severity) -> &'static str {
-    match severity {
-        Severity::Event => "Initialization, trim results, resets",
-        Severity::Warning => "Messages with status fmi3Warning",
-        Severity::Discard => "Messages with status fmi3Discard",
-        Severity::Error => "Messages with status fmi3Error: wrong calls, bad values, failed steps",
-        Severity::Fatal => "Messages with status fmi3Fatal: internal errors",
-    }
-}
-
 /// The description with `token` as its `instantiationToken` (the token is a hash of this
 /// text written with an empty one: [`ModelInfo::instantiation_token`]).
 pub(crate) fn xml_with_token(info: &ModelInfo, token: &str) -> String {
     let mut x = XmlWriter::new();
-    let version = env!("CARGO_PKG_VERSION");
-    x.start(
-        "fmiModelDescription",
-        Attributes::new()
-            .with("fmiVersion", "3.0")
-            .with("modelName", info.identifier)
-            .with("instantiationToken", token)
-            .with("description", info.description)
-            .with("version", version)
-            .with("generationTool", format!("flightfmu {version}"))
-            .with("variableNamingConvention", "flat"),
-    );
+    let root = describe::root(info, "3.0", ("instantiationToken", token));
+    x.start("fmiModelDescription", root);
     if info.model_exchange {
         let me = |a: Attributes| {
             a.with("needsCompletedIntegratorStep", false)
@@ -57,24 +36,7 @@ pub(crate) fn xml_with_token(info: &ModelInfo, token: &str) -> String {
             .with("providesEvaluateDiscreteStates", false)
     };
     x.empty("CoSimulation", interface(info, cs));
-    crate::fmi::units::write_definitions(info, &mut x);
-    x.start("LogCategories", Attributes::new());
-    for severity in Severity::ALL {
-        x.empty(
-            "Category",
-            Attributes::new()
-                .with("name", severity.category())
-                .with("description", category_description(severity)),
-        );
-    }
-    x.end();
-    x.empty(
-        "DefaultExperiment",
-        Attributes::new()
-            .with("startTime", info.start_time)
-            .with("stopTime", info.stop_time)
-            .with("stepSize", info.step_size),
-    );
+    describe::write_metadata(info, &mut x, "fmi3");
     x.start("ModelVariables", Attributes::new());
     x.empty(
         "Float64",
@@ -85,13 +47,8 @@ pub(crate) fn xml_with_token(info: &ModelInfo, token: &str) -> String {
             .with("causality", "independent")
             .with("variability", "continuous"),
     );
-    for (i, v) in info.variables.iter().enumerate() {
-        let state = v.state_name().map(|x| {
-            info.variable(x)
-                .expect("a derivative names an existing variable")
-                .0
-        });
-        write_variable(&mut x, i, v, state);
+    for (vr, v, state) in describe::variables(info) {
+        write_variable(&mut x, vr, v, state);
     }
     x.end();
     write_structure(info, &mut x);
@@ -162,10 +119,7 @@ fn write_variable(x: &mut XmlWriter, vr: usize, v: &Variable, state: Option<usiz
         .with("causality", v.causality.name())
         .with("variability", v.variability.name())
         .with_some("initial", initial(v));
-    let unit_name = (!v.unit.is_empty()).then_some(v.unit);
-    let display_unit = (unit_name.and_then(unit))
-        .and_then(|u| u.display)
-        .map(|(name, _)| name);
+    let (unit_name, display_unit) = describe::units(v);
     if matches!(v.start, Start::Real(_)) {
         a = a
             .with_some("unit", unit_name)
@@ -186,24 +140,9 @@ fn write_variable(x: &mut XmlWriter, vr: usize, v: &Variable, state: Option<usiz
             x.end();
         }
         start => {
-            let start = start.map(|s| match s {
-                Start::Real(r) => format!("{r}"),
-                Start::Integer(i) => format!("{i}"),
-                Start::Boolean(b) => format!("{b}"),
-                Start::String(_) => unreachable!("written above"),
-            });
+            let start = start.map(|s| start_text(&s));
             let a = a.with_some("start", start).with_some("derivative", state);
             x.empty(element(&v.start), a);
-        }
-    }
-}
-
-/// FMI 3.0's `initial` where it is not the default (the same rules as FMI 2.0's).
-fn initial(v: &Variable) -> Option<&'static str> {
-    match (v.causality, v.variability) {
-        (Causality::Parameter | Causality::Input, _) | (_, Variability::Constant) => None,
-        (Causality::Output | Causality::CalculatedParameter | Causality::Local, _) => {
-            Some("calculated")
         }
     }
 }
