@@ -60,8 +60,26 @@ pub fn write_metadata(info: &ModelInfo, x: &mut XmlWriter, prefix: &str) {
     );
 }
 
+/// The rest of the description after the `<ModelVariables>` start (and what the version
+/// writes first in it): each variable written by `variable` with its value reference and
+/// that of the state whose derivative it is, the `<ModelStructure>` by `structure`, the end.
+pub fn finish(
+    mut x: XmlWriter,
+    info: &ModelInfo,
+    variable: impl Fn(&mut XmlWriter, usize, &Variable, Option<usize>),
+    structure: impl FnOnce(&ModelInfo, &mut XmlWriter),
+) -> String {
+    for (vr, v, state) in variables(info) {
+        variable(&mut x, vr, v, state);
+    }
+    x.end();
+    structure(info, &mut x);
+    x.end();
+    x.finish()
+}
+
 /// Each variable with its value reference and that of the state whose derivative it is.
-pub fn variables(info: &ModelInfo) -> impl Iterator<Item = (usize, &Variable, Option<usize>)> {
+fn variables(info: &ModelInfo) -> impl Iterator<Item = (usize, &Variable, Option<usize>)> {
     info.variables.iter().enumerate().map(|(vr, v)| {
         let state = v.state_name().map(|x| {
             info.variable(x)

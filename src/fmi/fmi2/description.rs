@@ -30,13 +30,7 @@ pub(crate) fn xml_with_guid(info: &ModelInfo, guid: &str) -> String {
     x.empty("CoSimulation", interface(info, cs));
     describe::write_metadata(info, &mut x, "fmi2");
     x.start("ModelVariables", Attributes::new());
-    for (vr, v, state) in describe::variables(info) {
-        write_variable(&mut x, vr, v, state);
-    }
-    x.end();
-    write_structure(info, &mut x);
-    x.end();
-    x.finish()
+    describe::finish(x, info, write_variable, write_structure)
 }
 
 /// The attributes of an interface element: the identifier, the interface's own capability

@@ -55,20 +55,13 @@ macro_rules! export_fmu {
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetupExperiment(
                 c: fmi2Component,
-                tolerance_defined: fmi2Boolean,
-                tolerance: fmi2Real,
+                tol_defined: fmi2Boolean,
+                tol: fmi2Real,
                 start: fmi2Real,
                 stop_defined: fmi2Boolean,
                 stop: fmi2Real,
             ) -> fmi2Status {
-                fmi2::setup_experiment::<M>(
-                    c,
-                    tolerance_defined,
-                    tolerance,
-                    start,
-                    stop_defined,
-                    stop,
-                )
+                fmi2::setup_experiment::<M>(c, tol_defined, tol, start, stop_defined, stop)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {

@@ -48,15 +48,14 @@ pub fn get_version() -> *const c_char {
 /// and intermediate variables are not provided (`hasEventMode`, `mightReturnEarlyFromDoStep`
 /// and `providesIntermediateUpdate` are false): FMI 3.0 says the FMU ignores those arguments.
 pub unsafe fn instantiate<M: Model>(
-    function: &'static str,
     interface: Interface,
-    instance_name: fmi3String,
-    token: fmi3String,
-    resource_path: fmi3String,
-    logging_on: fmi3Boolean,
-    environment: fmi3InstanceEnvironment,
-    log_message: fmi3LogMessageCallback,
+    (instance_name, token, resource_path, logging_on): (fmi3String, fmi3String, fmi3String, bool),
+    (environment, log_message): (fmi3InstanceEnvironment, fmi3LogMessageCallback),
 ) -> fmi3Instance {
+    let function = match interface {
+        Interface::CoSimulation => "fmi3InstantiateCoSimulation",
+        Interface::ModelExchange => "fmi3InstantiateModelExchange",
+    };
     let result = catch_unwind(AssertUnwindSafe(|| {
         // Without a logMessage callback (FMI 3.0 allows NULL) the instance works and logs
         // nothing: every error is still its status.
@@ -89,8 +88,7 @@ pub unsafe fn instantiate<M: Model>(
 pub unsafe fn instantiate_scheduled_execution<M: Model>(
     instance_name: fmi3String,
     logging_on: fmi3Boolean,
-    environment: fmi3InstanceEnvironment,
-    log_message: fmi3LogMessageCallback,
+    (environment, log_message): (fmi3InstanceEnvironment, fmi3LogMessageCallback),
 ) -> fmi3Instance {
     let _ = catch_unwind(AssertUnwindSafe(|| {
         let name = c_str(instance_name).unwrap_or("");
@@ -313,14 +311,14 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
 pub unsafe fn derivative<M: Model>(
     c: fmi3Instance,
     adjoint: bool,
-    unknowns: *const fmi3ValueReference,
-    n_unknowns: usize,
-    knowns: *const fmi3ValueReference,
-    n_knowns: usize,
-    seed: *const fmi3Float64,
-    n_seed: usize,
-    sensitivity: *mut fmi3Float64,
-    n_sensitivity: usize,
+    (unknowns, n_unknowns): (*const fmi3ValueReference, usize),
+    (knowns, n_knowns): (*const fmi3ValueReference, usize),
+    (seed, n_seed, sensitivity, n_sensitivity): (
+        *const fmi3Float64,
+        usize,
+        *mut fmi3Float64,
+        usize,
+    ),
 ) -> fmi3Status {
     let function = if adjoint {
         "fmi3GetAdjointDerivative"

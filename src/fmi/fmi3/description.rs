@@ -47,13 +47,7 @@ pub(crate) fn xml_with_token(info: &ModelInfo, token: &str) -> String {
             .with("causality", "independent")
             .with("variability", "continuous"),
     );
-    for (vr, v, state) in describe::variables(info) {
-        write_variable(&mut x, vr, v, state);
-    }
-    x.end();
-    write_structure(info, &mut x);
-    x.end();
-    x.finish()
+    describe::finish(x, info, write_variable, write_structure)
 }
 
 /// The attributes of an interface element: the identifier, the interface's own capability

@@ -34,20 +34,12 @@ macro_rules! export_fmu3 {
                 token: fmi3String,
                 resources: fmi3String,
                 _visible: fmi3Boolean,
-                logging_on: fmi3Boolean,
+                on: fmi3Boolean,
                 environment: fmi3InstanceEnvironment,
                 log: fmi3LogMessageCallback,
             ) -> fmi3Instance {
-                fmi3::instantiate::<M>(
-                    "fmi3InstantiateModelExchange",
-                    fmi3::Interface::ModelExchange,
-                    name,
-                    token,
-                    resources,
-                    logging_on,
-                    environment,
-                    log,
-                )
+                let interface = fmi3::Interface::ModelExchange;
+                fmi3::instantiate::<M>(interface, (name, token, resources, on), (environment, log))
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
@@ -60,24 +52,16 @@ macro_rules! export_fmu3 {
                 _early_return_allowed: fmi3Boolean,
                 _required_intermediate: *const fmi3ValueReference,
                 _n_required_intermediate: usize,
-                environment: fmi3InstanceEnvironment,
-                log: fmi3LogMessageCallback,
+                env: fmi3InstanceEnvironment,
+                log_message: fmi3LogMessageCallback,
                 _intermediate_update: fmi3IntermediateUpdateCallback,
             ) -> fmi3Instance {
-                fmi3::instantiate::<M>(
-                    "fmi3InstantiateCoSimulation",
-                    fmi3::Interface::CoSimulation,
-                    name,
-                    token,
-                    resources,
-                    logging_on,
-                    environment,
-                    log,
-                )
+                let (interface, logger) = (fmi3::Interface::CoSimulation, (env, log_message));
+                fmi3::instantiate::<M>(interface, (name, token, resources, logging_on), logger)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
-                name: fmi3String,
+                instance_name: fmi3String,
                 _token: fmi3String,
                 _resources: fmi3String,
                 _visible: fmi3Boolean,
@@ -88,7 +72,8 @@ macro_rules! export_fmu3 {
                 _lock: fmi3LockPreemptionCallback,
                 _unlock: fmi3UnlockPreemptionCallback,
             ) -> fmi3Instance {
-                fmi3::instantiate_scheduled_execution::<M>(name, logging_on, environment, log)
+                let logger = (environment, log);
+                fmi3::instantiate_scheduled_execution::<M>(instance_name, logging_on, logger)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3FreeInstance(c: fmi3Instance) {
@@ -97,189 +82,51 @@ macro_rules! export_fmu3 {
             #[no_mangle]
             pub unsafe extern "C" fn fmi3EnterInitializationMode(
                 c: fmi3Instance,
-                tolerance_defined: fmi3Boolean,
-                tolerance: fmi3Float64,
+                tol_set: fmi3Boolean,
+                tol: fmi3Float64,
                 start: fmi3Float64,
-                stop_defined: fmi3Boolean,
+                stop_set: fmi3Boolean,
                 stop: fmi3Float64,
             ) -> fmi3Status {
-                fmi3::enter_initialization_mode::<M>(
-                    c,
-                    tolerance_defined,
-                    tolerance,
-                    start,
-                    stop_defined,
-                    stop,
-                )
+                fmi3::enter_initialization_mode::<M>(c, tol_set, tol, start, stop_set, stop)
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3ExitInitializationMode(c: fmi3Instance) -> fmi3Status {
-                fmi3::exit_initialization_mode::<M>(c)
+            // The functions of the instance alone.
+            $crate::fmi3_instance_functions! {
+                fmi3ExitInitializationMode => exit_initialization_mode,
+                fmi3EnterEventMode => enter_event_mode,
+                fmi3Terminate => terminate,
+                fmi3Reset => reset,
+                fmi3EvaluateDiscreteStates => evaluate_discrete_states,
+                fmi3EnterContinuousTimeMode => enter_continuous_time_mode,
+                fmi3EnterStepMode => enter_step_mode,
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EnterEventMode(c: fmi3Instance) -> fmi3Status {
-                fmi3::enter_event_mode::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3Terminate(c: fmi3Instance) -> fmi3Status {
-                fmi3::terminate::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3Reset(c: fmi3Instance) -> fmi3Status {
-                fmi3::reset::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetFloat32(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *mut fmi3Float32,
-                _n_values: usize,
-            ) -> fmi3Status {
-                fmi3::no_variables_of_type::<M>(c, "fmi3GetFloat32", "Float32", vr, nvr)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetFloat64(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                nvr: usize,
-                values: *mut fmi3Float64,
-                n_values: usize,
-            ) -> fmi3Status {
-                fmi3::get::<M, _>(
-                    c,
-                    "fmi3GetFloat64",
-                    vr,
-                    nvr,
-                    values,
-                    n_values,
-                    fmi3::read_float64,
-                )
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetInt8(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *mut fmi3Int8,
-                _n_values: usize,
-            ) -> fmi3Status {
-                fmi3::no_variables_of_type::<M>(c, "fmi3GetInt8", "Int8", vr, nvr)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetUInt8(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *mut fmi3UInt8,
-                _n_values: usize,
-            ) -> fmi3Status {
-                fmi3::no_variables_of_type::<M>(c, "fmi3GetUInt8", "UInt8", vr, nvr)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetInt16(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *mut fmi3Int16,
-                _n_values: usize,
-            ) -> fmi3Status {
-                fmi3::no_variables_of_type::<M>(c, "fmi3GetInt16", "Int16", vr, nvr)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetUInt16(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *mut fmi3UInt16,
-                _n_values: usize,
-            ) -> fmi3Status {
-                fmi3::no_variables_of_type::<M>(c, "fmi3GetUInt16", "UInt16", vr, nvr)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetInt32(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                nvr: usize,
-                values: *mut fmi3Int32,
-                n_values: usize,
-            ) -> fmi3Status {
-                fmi3::get::<M, _>(
-                    c,
-                    "fmi3GetInt32",
-                    vr,
-                    nvr,
-                    values,
-                    n_values,
-                    fmi3::read_int32,
-                )
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetUInt32(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *mut fmi3UInt32,
-                _n_values: usize,
-            ) -> fmi3Status {
-                fmi3::no_variables_of_type::<M>(c, "fmi3GetUInt32", "UInt32", vr, nvr)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetInt64(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *mut fmi3Int64,
-                _n_values: usize,
-            ) -> fmi3Status {
-                fmi3::no_variables_of_type::<M>(c, "fmi3GetInt64", "Int64", vr, nvr)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetUInt64(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *mut fmi3UInt64,
-                _n_values: usize,
-            ) -> fmi3Status {
-                fmi3::no_variables_of_type::<M>(c, "fmi3GetUInt64", "UInt64", vr, nvr)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetBoolean(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                nvr: usize,
-                values: *mut fmi3Boolean,
-                n_values: usize,
-            ) -> fmi3Status {
-                fmi3::get::<M, _>(
-                    c,
-                    "fmi3GetBoolean",
-                    vr,
-                    nvr,
-                    values,
-                    n_values,
-                    fmi3::read_boolean,
-                )
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetString(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                nvr: usize,
-                values: *mut fmi3String,
-                n_values: usize,
-            ) -> fmi3Status {
-                fmi3::get::<M, _>(
-                    c,
-                    "fmi3GetString",
-                    vr,
-                    nvr,
-                    values,
-                    n_values,
-                    fmi3::read_string,
-                )
-            }
+            // fmi3Get* and fmi3Set*: the four types this FMU's variables have, and the others.
+            $crate::fmi3_get_set!(fmi3GetFloat64, get, *mut fmi3Float64, fmi3::read_float64);
+            $crate::fmi3_get_set!(fmi3GetInt32, get, *mut fmi3Int32, fmi3::read_int32);
+            $crate::fmi3_get_set!(fmi3GetBoolean, get, *mut fmi3Boolean, fmi3::read_boolean);
+            $crate::fmi3_get_set!(fmi3GetString, get, *mut fmi3String, fmi3::read_string);
+            $crate::fmi3_get_set!(fmi3SetFloat64, set, *const fmi3Float64, |v| Ok(Value::Real(v)));
+            $crate::fmi3_get_set!(fmi3SetInt32, set, *const fmi3Int32, |v| Ok(Value::Integer(v)));
+            $crate::fmi3_get_set!(fmi3SetBoolean, set, *const fmi3Boolean, |b| {
+                Ok(Value::Boolean(b))
+            });
+            $crate::fmi3_get_set!(fmi3SetString, set, *const fmi3String, |p| fmi3::string_value(p));
+            $crate::fmi3_get_set!(none fmi3GetFloat32, *mut fmi3Float32, "Float32");
+            $crate::fmi3_get_set!(none fmi3GetInt8, *mut fmi3Int8, "Int8");
+            $crate::fmi3_get_set!(none fmi3GetUInt8, *mut fmi3UInt8, "UInt8");
+            $crate::fmi3_get_set!(none fmi3GetInt16, *mut fmi3Int16, "Int16");
+            $crate::fmi3_get_set!(none fmi3GetUInt16, *mut fmi3UInt16, "UInt16");
+            $crate::fmi3_get_set!(none fmi3GetUInt32, *mut fmi3UInt32, "UInt32");
+            $crate::fmi3_get_set!(none fmi3GetInt64, *mut fmi3Int64, "Int64");
+            $crate::fmi3_get_set!(none fmi3GetUInt64, *mut fmi3UInt64, "UInt64");
+            $crate::fmi3_get_set!(none fmi3SetFloat32, *const fmi3Float32, "Float32");
+            $crate::fmi3_get_set!(none fmi3SetInt8, *const fmi3Int8, "Int8");
+            $crate::fmi3_get_set!(none fmi3SetUInt8, *const fmi3UInt8, "UInt8");
+            $crate::fmi3_get_set!(none fmi3SetInt16, *const fmi3Int16, "Int16");
+            $crate::fmi3_get_set!(none fmi3SetUInt16, *const fmi3UInt16, "UInt16");
+            $crate::fmi3_get_set!(none fmi3SetUInt32, *const fmi3UInt32, "UInt32");
+            $crate::fmi3_get_set!(none fmi3SetInt64, *const fmi3Int64, "Int64");
+            $crate::fmi3_get_set!(none fmi3SetUInt64, *const fmi3UInt64, "UInt64");
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetBinary(
                 c: fmi3Instance,
@@ -291,143 +138,11 @@ macro_rules! export_fmu3 {
             ) -> fmi3Status {
                 fmi3::no_variables_of_type::<M>(c, "fmi3GetBinary", "Binary", vr, nvr)
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetClock(
-                c: fmi3Instance,
+            $crate::fmi3_not_provided!(NO_CLOCKS: fmi3GetClock(
                 _vr: *const fmi3ValueReference,
                 _nvr: usize,
                 _values: *mut fmi3Clock,
-            ) -> fmi3Status {
-                fmi3::not_provided::<M>(c, "fmi3GetClock", fmi3::NO_CLOCKS)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetFloat32(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *const fmi3Float32,
-                _n_values: usize,
-            ) -> fmi3Status {
-                fmi3::no_variables_of_type::<M>(c, "fmi3SetFloat32", "Float32", vr, nvr)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetFloat64(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                nvr: usize,
-                values: *const fmi3Float64,
-                n_values: usize,
-            ) -> fmi3Status {
-                fmi3::set::<M, _>(c, "fmi3SetFloat64", vr, nvr, values, n_values, |v| {
-                    Ok(Value::Real(v))
-                })
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetInt8(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *const fmi3Int8,
-                _n_values: usize,
-            ) -> fmi3Status {
-                fmi3::no_variables_of_type::<M>(c, "fmi3SetInt8", "Int8", vr, nvr)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetUInt8(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *const fmi3UInt8,
-                _n_values: usize,
-            ) -> fmi3Status {
-                fmi3::no_variables_of_type::<M>(c, "fmi3SetUInt8", "UInt8", vr, nvr)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetInt16(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *const fmi3Int16,
-                _n_values: usize,
-            ) -> fmi3Status {
-                fmi3::no_variables_of_type::<M>(c, "fmi3SetInt16", "Int16", vr, nvr)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetUInt16(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *const fmi3UInt16,
-                _n_values: usize,
-            ) -> fmi3Status {
-                fmi3::no_variables_of_type::<M>(c, "fmi3SetUInt16", "UInt16", vr, nvr)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetInt32(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                nvr: usize,
-                values: *const fmi3Int32,
-                n_values: usize,
-            ) -> fmi3Status {
-                fmi3::set::<M, _>(c, "fmi3SetInt32", vr, nvr, values, n_values, |v| {
-                    Ok(Value::Integer(v))
-                })
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetUInt32(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *const fmi3UInt32,
-                _n_values: usize,
-            ) -> fmi3Status {
-                fmi3::no_variables_of_type::<M>(c, "fmi3SetUInt32", "UInt32", vr, nvr)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetInt64(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *const fmi3Int64,
-                _n_values: usize,
-            ) -> fmi3Status {
-                fmi3::no_variables_of_type::<M>(c, "fmi3SetInt64", "Int64", vr, nvr)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetUInt64(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *const fmi3UInt64,
-                _n_values: usize,
-            ) -> fmi3Status {
-                fmi3::no_variables_of_type::<M>(c, "fmi3SetUInt64", "UInt64", vr, nvr)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetBoolean(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                nvr: usize,
-                values: *const fmi3Boolean,
-                n_values: usize,
-            ) -> fmi3Status {
-                fmi3::set::<M, _>(c, "fmi3SetBoolean", vr, nvr, values, n_values, |v| {
-                    Ok(Value::Boolean(v))
-                })
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetString(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                nvr: usize,
-                values: *const fmi3String,
-                n_values: usize,
-            ) -> fmi3Status {
-                fmi3::set::<M, _>(c, "fmi3SetString", vr, nvr, values, n_values, |p| {
-                    fmi3::string_value(p)
-                })
-            }
+            ));
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetBinary(
                 c: fmi3Instance,
@@ -439,15 +154,11 @@ macro_rules! export_fmu3 {
             ) -> fmi3Status {
                 fmi3::no_variables_of_type::<M>(c, "fmi3SetBinary", "Binary", vr, nvr)
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetClock(
-                c: fmi3Instance,
+            $crate::fmi3_not_provided!(NO_CLOCKS: fmi3SetClock(
                 _vr: *const fmi3ValueReference,
                 _nvr: usize,
                 _values: *const fmi3Clock,
-            ) -> fmi3Status {
-                fmi3::not_provided::<M>(c, "fmi3SetClock", fmi3::NO_CLOCKS)
-            }
+            ));
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
                 c: fmi3Instance,
@@ -460,18 +171,14 @@ macro_rules! export_fmu3 {
                     fmi3::NO_DEPENDENCIES,
                 )
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetVariableDependencies(
-                c: fmi3Instance,
+            $crate::fmi3_not_provided!(NO_DEPENDENCIES: fmi3GetVariableDependencies(
                 _dependent: fmi3ValueReference,
                 _element_of_dependent: *mut usize,
                 _independents: *mut fmi3ValueReference,
                 _element_of_independents: *mut usize,
                 _kinds: *mut fmi3DependencyKind,
                 _n: usize,
-            ) -> fmi3Status {
-                fmi3::not_provided::<M>(c, "fmi3GetVariableDependencies", fmi3::NO_DEPENDENCIES)
-            }
+            ));
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetFMUState(
                 c: fmi3Instance,
@@ -519,56 +226,8 @@ macro_rules! export_fmu3 {
             ) -> fmi3Status {
                 fmi3::deserialize_fmu_state::<M>(c, bytes, size, state)
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
-                c: fmi3Instance,
-                unknowns: *const fmi3ValueReference,
-                n_unknowns: usize,
-                knowns: *const fmi3ValueReference,
-                n_knowns: usize,
-                seed: *const fmi3Float64,
-                n_seed: usize,
-                sensitivity: *mut fmi3Float64,
-                n_sensitivity: usize,
-            ) -> fmi3Status {
-                fmi3::derivative::<M>(
-                    c,
-                    false,
-                    unknowns,
-                    n_unknowns,
-                    knowns,
-                    n_knowns,
-                    seed,
-                    n_seed,
-                    sensitivity,
-                    n_sensitivity,
-                )
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetAdjointDerivative(
-                c: fmi3Instance,
-                unknowns: *const fmi3ValueReference,
-                n_unknowns: usize,
-                knowns: *const fmi3ValueReference,
-                n_knowns: usize,
-                seed: *const fmi3Float64,
-                n_seed: usize,
-                sensitivity: *mut fmi3Float64,
-                n_sensitivity: usize,
-            ) -> fmi3Status {
-                fmi3::derivative::<M>(
-                    c,
-                    true,
-                    unknowns,
-                    n_unknowns,
-                    knowns,
-                    n_knowns,
-                    seed,
-                    n_seed,
-                    sensitivity,
-                    n_sensitivity,
-                )
-            }
+            $crate::fmi3_derivative!(fmi3GetDirectionalDerivative, false);
+            $crate::fmi3_derivative!(fmi3GetAdjointDerivative, true);
             #[no_mangle]
             pub unsafe extern "C" fn fmi3EnterConfigurationMode(c: fmi3Instance) -> fmi3Status {
                 fmi3::not_provided::<M>(c, "fmi3EnterConfigurationMode", fmi3::NO_CONFIGURATION)
@@ -577,88 +236,52 @@ macro_rules! export_fmu3 {
             pub unsafe extern "C" fn fmi3ExitConfigurationMode(c: fmi3Instance) -> fmi3Status {
                 fmi3::not_provided::<M>(c, "fmi3ExitConfigurationMode", fmi3::NO_CONFIGURATION)
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetIntervalDecimal(
-                c: fmi3Instance,
+            $crate::fmi3_not_provided!(NO_CLOCKS: fmi3GetIntervalDecimal(
                 _vr: *const fmi3ValueReference,
                 _nvr: usize,
                 _intervals: *mut fmi3Float64,
                 _qualifiers: *mut fmi3IntervalQualifier,
-            ) -> fmi3Status {
-                fmi3::not_provided::<M>(c, "fmi3GetIntervalDecimal", fmi3::NO_CLOCKS)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetIntervalFraction(
-                c: fmi3Instance,
+            ));
+            $crate::fmi3_not_provided!(NO_CLOCKS: fmi3GetIntervalFraction(
                 _vr: *const fmi3ValueReference,
                 _nvr: usize,
                 _counters: *mut fmi3UInt64,
                 _resolutions: *mut fmi3UInt64,
                 _qualifiers: *mut fmi3IntervalQualifier,
-            ) -> fmi3Status {
-                fmi3::not_provided::<M>(c, "fmi3GetIntervalFraction", fmi3::NO_CLOCKS)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetShiftDecimal(
-                c: fmi3Instance,
+            ));
+            $crate::fmi3_not_provided!(NO_CLOCKS: fmi3GetShiftDecimal(
                 _vr: *const fmi3ValueReference,
                 _nvr: usize,
                 _shifts: *mut fmi3Float64,
-            ) -> fmi3Status {
-                fmi3::not_provided::<M>(c, "fmi3GetShiftDecimal", fmi3::NO_CLOCKS)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetShiftFraction(
-                c: fmi3Instance,
+            ));
+            $crate::fmi3_not_provided!(NO_CLOCKS: fmi3GetShiftFraction(
                 _vr: *const fmi3ValueReference,
                 _nvr: usize,
                 _counters: *mut fmi3UInt64,
                 _resolutions: *mut fmi3UInt64,
-            ) -> fmi3Status {
-                fmi3::not_provided::<M>(c, "fmi3GetShiftFraction", fmi3::NO_CLOCKS)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetIntervalDecimal(
-                c: fmi3Instance,
+            ));
+            $crate::fmi3_not_provided!(NO_CLOCKS: fmi3SetIntervalDecimal(
                 _vr: *const fmi3ValueReference,
                 _nvr: usize,
                 _intervals: *const fmi3Float64,
-            ) -> fmi3Status {
-                fmi3::not_provided::<M>(c, "fmi3SetIntervalDecimal", fmi3::NO_CLOCKS)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetIntervalFraction(
-                c: fmi3Instance,
+            ));
+            $crate::fmi3_not_provided!(NO_CLOCKS: fmi3SetIntervalFraction(
                 _vr: *const fmi3ValueReference,
                 _nvr: usize,
                 _counters: *const fmi3UInt64,
                 _resolutions: *const fmi3UInt64,
-            ) -> fmi3Status {
-                fmi3::not_provided::<M>(c, "fmi3SetIntervalFraction", fmi3::NO_CLOCKS)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetShiftDecimal(
-                c: fmi3Instance,
+            ));
+            $crate::fmi3_not_provided!(NO_CLOCKS: fmi3SetShiftDecimal(
                 _vr: *const fmi3ValueReference,
                 _nvr: usize,
                 _shifts: *const fmi3Float64,
-            ) -> fmi3Status {
-                fmi3::not_provided::<M>(c, "fmi3SetShiftDecimal", fmi3::NO_CLOCKS)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetShiftFraction(
-                c: fmi3Instance,
+            ));
+            $crate::fmi3_not_provided!(NO_CLOCKS: fmi3SetShiftFraction(
                 _vr: *const fmi3ValueReference,
                 _nvr: usize,
                 _counters: *const fmi3UInt64,
                 _resolutions: *const fmi3UInt64,
-            ) -> fmi3Status {
-                fmi3::not_provided::<M>(c, "fmi3SetShiftFraction", fmi3::NO_CLOCKS)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(c: fmi3Instance) -> fmi3Status {
-                fmi3::evaluate_discrete_states::<M>(c)
-            }
+            ));
             #[no_mangle]
             pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
                 c: fmi3Instance,
@@ -678,10 +301,6 @@ macro_rules! export_fmu3 {
                     next_defined,
                     next,
                 )
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(c: fmi3Instance) -> fmi3Status {
-                fmi3::enter_continuous_time_mode::<M>(c)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
@@ -751,10 +370,6 @@ macro_rules! export_fmu3 {
                 fmi3::get_number_of_continuous_states::<M>(c, n)
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi3EnterStepMode(c: fmi3Instance) -> fmi3Status {
-                fmi3::enter_step_mode::<M>(c)
-            }
-            #[no_mangle]
             pub unsafe extern "C" fn fmi3GetOutputDerivatives(
                 c: fmi3Instance,
                 vr: *const fmi3ValueReference,
@@ -795,6 +410,94 @@ macro_rules! export_fmu3 {
             ) -> fmi3Status {
                 fmi3::activate_model_partition::<M>(c, clock, time)
             }
+        }
+    };
+}
+
+/// One of the two derivative functions of `export_fmu3!`, whose C signatures are the same:
+/// `fmi3GetDirectionalDerivative` (`adjoint` false) and `fmi3GetAdjointDerivative` (true).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! fmi3_derivative {
+    ($name:ident, $adjoint:expr) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: fmi3Instance,
+            unknowns: *const fmi3ValueReference,
+            n_unknowns: usize,
+            knowns: *const fmi3ValueReference,
+            n_knowns: usize,
+            seed: *const fmi3Float64,
+            n_seed: usize,
+            sensitivity: *mut fmi3Float64,
+            n_sensitivity: usize,
+        ) -> fmi3Status {
+            let unknowns = (unknowns, n_unknowns);
+            let knowns = (knowns, n_knowns);
+            let arrays = (seed, n_seed, sensitivity, n_sensitivity);
+            fmi3::derivative::<M>(c, $adjoint, unknowns, knowns, arrays)
+        }
+    };
+}
+
+/// The get and set functions of `export_fmu3!` of one type, whose C signatures differ in the
+/// type only (`$values`, the array's): of a type this FMU has variables of, `fmi3::get` or
+/// `fmi3::set` (`$convert` turns a value into C's or C's into a value); `none` of one it has
+/// not.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! fmi3_get_set {
+    ($name:ident, $function:ident, $values:ty, $convert:expr) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: fmi3Instance,
+            vr: *const fmi3ValueReference,
+            nvr: usize,
+            values: $values,
+            n_values: usize,
+        ) -> fmi3Status {
+            let name = stringify!($name);
+            fmi3::$function::<M, _>(c, name, vr, nvr, values, n_values, $convert)
+        }
+    };
+    (none $name:ident, $values:ty, $type_name:literal) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: fmi3Instance,
+            vr: *const fmi3ValueReference,
+            nvr: usize,
+            _values: $values,
+            _n_values: usize,
+        ) -> fmi3Status {
+            fmi3::no_variables_of_type::<M>(c, stringify!($name), $type_name, vr, nvr)
+        }
+    };
+}
+
+/// The functions of `export_fmu3!` that take the instance alone: `$name => $function` exports
+/// `fmi3::$function` as `$name`.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! fmi3_instance_functions {
+    ($($name:ident => $function:ident,)*) => {
+        $(
+            #[no_mangle]
+            pub unsafe extern "C" fn $name(c: fmi3Instance) -> fmi3Status {
+                fmi3::$function::<M>(c)
+            }
+        )*
+    };
+}
+
+/// A function of `export_fmu3!` for what this FMU does not have (clocks, configuration):
+/// fmi3Error with the reason `fmi3::$reason`, whatever the arguments.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! fmi3_not_provided {
+    ($reason:ident: $name:ident($($argument:ident: $type:ty),* $(,)?)) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(c: fmi3Instance, $($argument: $type),*) -> fmi3Status {
+            fmi3::not_provided::<M>(c, stringify!($name), fmi3::$reason)
         }
     };
 }
