@@ -1,7 +1,8 @@
 //! What an instance is in every FMI version: the model, the values of its variables, time,
-//! and the calls whose result does not depend on the version's state machine. Each version's
-//! state machine (`fmi2::Instance`) wraps it, checks the call order and turns an `Err` into
-//! its status and a logged message naming the function.
+//! and the calls whose result does not depend on the version's state machine. The state
+//! machine ([`super::machine::Machine`], as `fmi2::Instance` and `fmi3::Instance`) wraps it,
+//! checks the call order and turns an `Err` into its status and a logged message naming the
+//! function.
 
 use serde::{Deserialize, Serialize};
 

@@ -4,8 +4,10 @@
 //!
 //! The core: the [`Model`] trait, the variable declarations ([`declare`], [`Variable`]), the
 //! metadata ([`ModelInfo`], [`units`]), values and their checks ([`values`]), the
-//! [`Instance`] every version's state machine wraps, resources, the serialized state, the
-//! [`Log`], and the platforms.
+//! [`Instance`] the state machine wraps, the one state machine of every version
+//! ([`machine`]), what every version does at the C boundary ([`handle`]) and writes alike in
+//! its `modelDescription.xml` ([`describe`]), resources, the serialized state, the [`Log`],
+//! and the platforms.
 
 pub mod declare;
 pub mod describe;

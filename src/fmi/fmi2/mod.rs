@@ -4,7 +4,8 @@
 //!
 //! ```text
 //! fmi2DoStep (C symbol, export_fmu!)  -> fmi2::do_step::<M>     pointers checked, panics caught
-//!   -> fmi2::Instance::do_step        FMI 2.0 call order (Mode), error status and message
+//!   -> fmi2::Instance::do_step        = fmi::machine::Machine<M, Fmi2>: call order (Mode),
+//!                                      error status and message
 //!     -> fmi::Instance::do_step       step size and time checked, outputs checked finite
 //!       -> Model::do_step             the model: integrates its pure derivative function
 //! ```

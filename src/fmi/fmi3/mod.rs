@@ -5,7 +5,8 @@
 //!
 //! ```text
 //! fmi3DoStep (C symbol, export_fmu3!)  -> fmi3::do_step::<M>     pointers checked, panics caught
-//!   -> fmi3::Instance::do_step         FMI 3.0 call order (Mode), error status and message
+//!   -> fmi3::Instance::do_step         = fmi::machine::Machine<M, Fmi3>: call order (Mode),
+//!                                       error status and message
 //!     -> fmi::Instance::do_step        step size and time checked, outputs checked finite
 //!       -> Model::do_step              the model: integrates its pure derivative function
 //! ```
