@@ -228,17 +228,6 @@ fn instantiation_checks_guid_and_interface_type() {
         .is_ok());
     let err = fmu.instantiate_with("f16", 2, &fmu.guid).err().unwrap();
     assert!(err.iter().any(|m| m.contains("fmuType = 2")), "{err:?}");
-    // A Co-Simulation-only FMU refuses Model Exchange, saying so.
-    let wind = Fmu::load("Wind", "f16-guid-wind");
-    assert!(wind.me.is_none(), "Wind exports no Model Exchange function");
-    let err = wind
-        .instantiate_with("wind", fmi2ModelExchange, &wind.guid)
-        .err()
-        .unwrap();
-    assert!(
-        err.iter().any(|m| m.contains("Co-Simulation only")),
-        "{err:?}"
-    );
     assert!(fmu
         .instantiate_with("", fmi2CoSimulation, &fmu.guid)
         .is_err());

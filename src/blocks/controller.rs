@@ -376,13 +376,19 @@ impl<C: Controller> Model for ControllerFmu<C> {
     /// held discrete parts; in Co-Simulation the same partials at the current state.
     fn directional_derivative(
         &self,
-        _time: f64,
         values: &Values,
         direction: Direction,
-        out: &mut [f64],
-    ) -> Result<(), String> {
+    ) -> Result<Vec<f64>, String> {
         let me = self.model_exchange()?;
-        (me.directional)(&self.state, self.initialized()?, values, direction, out)
+        let mut along = vec![0.0; direction.unknowns.len()];
+        (me.directional)(
+            &self.state,
+            self.initialized()?,
+            values,
+            direction,
+            &mut along,
+        )?;
+        Ok(along)
     }
 }
 
@@ -538,24 +544,13 @@ pub(crate) mod checks {
         (model, values)
     }
 
-    /// The outputs and states of a run of `seconds` from the start at `inputs`, with those
+    /// The outputs and states of a run of `seconds` from the start at `inputs` (the String
+    /// parameters `strings` set first: a mission, a path), with those
     /// and then `then` held (a step after the start): Co-Simulation in
     /// steps of `cs_step`, and RK4 in steps of `me_step` of the Model Exchange derivatives;
     /// returns the largest difference of an output or a state (modulo 2π), relative to the
     /// larger of 1 and the value.
     pub fn continuous_limit<C: Controller>(
-        inputs: &[(&str, f64)],
-        then: &[(&str, f64)],
-        seconds: f64,
-        cs_step: f64,
-        me_step: f64,
-    ) -> f64 {
-        continuous_limit_with::<C>(&[], inputs, then, seconds, cs_step, me_step)
-    }
-
-    /// [`continuous_limit`] with the String parameters `strings` (names and values) set
-    /// first (a mission, a path).
-    pub fn continuous_limit_with<C: Controller>(
         strings: &[(&str, &str)],
         inputs: &[(&str, f64)],
         then: &[(&str, f64)],

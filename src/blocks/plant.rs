@@ -355,14 +355,13 @@ impl<P: Plant<NX, NU, NY>, const NX: usize, const NU: usize, const NY: usize> Mo
     /// in Co-Simulation the same partials of the same equations at the current state.
     fn directional_derivative(
         &self,
-        _time: f64,
         values: &Values,
         direction: Direction,
-        out: &mut [f64],
-    ) -> Result<(), String> {
+    ) -> Result<Vec<f64>, String> {
         self.check_state(values)?;
-        let map = self.map;
-        map.directional(&self.plant, &self.x, values, direction, out)
+        let mut along = vec![0.0; direction.unknowns.len()];
+        (self.map).directional(&self.plant, &self.x, values, direction, &mut along)?;
+        Ok(along)
     }
 }
 

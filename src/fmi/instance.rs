@@ -344,12 +344,20 @@ impl<M: Model> Instance<M> {
     ) -> Result<(), String> {
         let s = &self.state;
         let direction = Direction {
+            time: s.time,
             unknowns,
             knowns,
             seed,
         };
-        s.model
-            .directional_derivative(s.time, &s.values, direction, out)
+        let along = s.model.directional_derivative(&s.values, direction)?;
+        if let Some((i, v)) = along.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            let name = M::info().variables[unknowns[i] as usize].name;
+            return Err(format!(
+                "the derivative of {name} is {v} here: not defined at this point (e.g. an angle of a zero air velocity)"
+            ));
+        }
+        out.copy_from_slice(&along);
+        Ok(())
     }
 
     // FMU states.

@@ -101,35 +101,31 @@ pub trait Model: Clone + Send + Sized + 'static {
         Err("this FMU implements Co-Simulation only".into())
     }
 
-    /// The directional derivative for fmi2GetDirectionalDerivative, only for a model whose
-    /// description says it provides them ([`ModelInfo::with_directional_derivative`]):
-    /// `out[i] = Σ_j ∂unknowns[i]/∂knowns[j] · seed[j]` at `time`, the current continuous
-    /// states and the inputs in `values`, with the outputs and derivatives as
+    /// The directional derivative (fmi2GetDirectionalDerivative, fmi3GetDirectionalDerivative),
+    /// only for a model whose description says it provides them
+    /// ([`ModelInfo::with_directional_derivative`]): `Σ_j ∂unknowns[i]/∂knowns[j] · seed[j]`
+    /// for each unknown `i` of `direction`, at its time, the current continuous states and
+    /// the inputs in `values`, with the outputs and derivatives as
     /// [`Model::compute_outputs`] and [`Model::derivatives`] compute them (Model Exchange's
     /// equations: outputs depend on the states and directly on the inputs they declare;
     /// the Co-Simulation instance answers with the same partials).
     ///
     /// The layer has checked, before calling: every value reference of `unknowns` is a
     /// `der(...)` variable or an output, every one of `knowns` a continuous state or a Real
-    /// input (FMI 2.0.4 §3.2.1), `seed.len() == knowns.len()`, `out.len() ==
-    /// unknowns.len()`, the seed finite, and the instance initialized. `Err` is reported as
-    /// fmi2Error with its message.
-    fn directional_derivative(
-        &self,
-        time: f64,
-        values: &Values,
-        direction: Direction,
-        out: &mut [f64],
-    ) -> Result<(), String> {
-        let _ = (time, values, direction, out);
+    /// input (FMI 2.0.4 §3.2.1), `seed.len() == knowns.len()`, the seed finite, and the
+    /// instance initialized; after, that every number is finite. `Err` is reported as an
+    /// error status with its message.
+    fn directional_derivative(&self, values: &Values, d: Direction) -> Result<Vec<f64>, String> {
+        let _ = (values, d);
         Err("not provided by this FMU (providesDirectionalDerivative = false)".into())
     }
 }
 
 /// A directional derivative asked for: `Σ_j ∂unknowns[i]/∂knowns[j] · seed[j]` for each
-/// unknown `i`, by value reference (the seed one per known).
+/// unknown `i` at `time`, by value reference (the seed one per known).
 #[derive(Clone, Copy, Debug)]
 pub struct Direction<'a> {
+    pub time: f64,
     pub unknowns: &'a [u32],
     pub knowns: &'a [u32],
     pub seed: &'a [f64],

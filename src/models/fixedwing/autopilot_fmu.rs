@@ -23,7 +23,7 @@ model_variables! {
     }
 }
 
-pub static INFO: ModelInfo = controller_info::<State, NX, NU, NY>(ModelInfo::new(
+pub static INFO: ModelInfo = controller_info::<State, _, _, _>(ModelInfo::new(
     "FixedWingAutopilot",
     "Fixed-wing attitude and velocity autopilot (PID): load factor with pitch damper, bank through a roll-rate loop, sideslip to zero with a washed-out yaw damper, airspeed PI with trim feed-forward",
     Variables::ALL,
@@ -137,11 +137,11 @@ mod tests {
 
     #[test]
     fn model_exchange_is_the_continuous_limit_of_the_co_simulation_step() {
-        let worst = checks::continuous_limit::<State>(&OFF_TRIM, &[], 2.0, 1e-5, 1e-2);
+        let worst = checks::continuous_limit::<State>(&[], &OFF_TRIM, &[], 2.0, 1e-5, 1e-2);
         println!("2 s, CS in steps of 10 us against RK4 of ME in 10 ms: {worst:.1e}");
         assert!(worst < 1e-5, "{worst}");
         // and a step of 10 ms is visibly not the limit: the check can fail
-        assert!(checks::continuous_limit::<State>(&OFF_TRIM, &[], 2.0, 1e-2, 1e-2) > 1e-4);
+        assert!(checks::continuous_limit::<State>(&[], &OFF_TRIM, &[], 2.0, 1e-2, 1e-2) > 1e-4);
     }
 
     #[test]

@@ -7,7 +7,7 @@ use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
 use super::guidance::{guide, Aircraft, Gains, Inputs, Outputs};
-use super::path::{Path, PathSource, PAPER_PATH};
+use super::path::{Path, PathSource, PAPER_PATH, SCENARIO_FILE};
 use crate::blocks::controller::{
     controller_info, finite, names_of, Continuous, Controller, ControllerFmu, ModelExchange, Ports,
 };
@@ -29,16 +29,13 @@ model_variables! {
     }
 }
 
-pub static INFO: ModelInfo = controller_info::<Progress, NX, NU, NY>(ModelInfo::new(
+pub static INFO: ModelInfo = controller_info::<Progress, _, _, _>(ModelInfo::new(
     "FixedWingGuidance",
     "Fixed-wing flight-path guidance by required acceleration (L1 look-ahead plus path curvature): load factor, bank error and airspeed commands",
     Variables::ALL,
     (0.0, 60.0, 0.01),
 ))
 .without_directional_derivative_in_co_simulation();
-
-/// The file in which an SSP's own copy of this FMU carries its path.
-pub const SCENARIO_FILE: &str = "scenario.path";
 
 /// The aircraft as the law sees it, from the sensed state (the [`Inputs`] in their order),
 /// over any [`Real`]; and its airspeed.
@@ -173,12 +170,6 @@ impl Controller for Progress {
     const MODEL_EXCHANGE: Option<ModelExchange<Progress>> = Some(ModelExchange::of());
 }
 
-/// The law's sizes in Model Exchange: no continuous state (the progress along the path is a
-/// discrete state, held), 12 inputs, 14 outputs.
-const NX: usize = 0;
-const NU: usize = 12;
-const NY: usize = 14;
-
 /// The guidance at its path and gains, the progress held: a static map of the sensed state
 /// to the commands (no continuous state).
 pub struct Law<'a> {
@@ -186,6 +177,12 @@ pub struct Law<'a> {
     gains: &'a Gains,
     progress: f64,
 }
+
+/// The law's sizes in Model Exchange: no continuous state (the progress along the path is a
+/// discrete state, held), 12 inputs, 14 outputs.
+const NX: usize = 0;
+const NU: usize = 12;
+const NY: usize = 14;
 
 impl StateSpace<NX, NU, NY> for Law<'_> {
     const STATES: [&'static str; NX] = [];

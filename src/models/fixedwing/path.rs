@@ -354,6 +354,9 @@ impl Path {
     }
 }
 
+/// The file in which an SSP's own copy of FixedWingGuidance.fmu carries its path.
+pub const SCENARIO_FILE: &str = "scenario.path";
+
 // Where the text comes from, declared as the FMU's variables.
 variables! {
     /// Where the path comes from.

@@ -145,7 +145,7 @@ model_variables! {
     }
 }
 
-pub static INFO: ModelInfo = controller_info::<State, CHANNELS, CHANNELS, CHANNELS>(ModelInfo::new(
+pub static INFO: ModelInfo = controller_info::<State, _, _, _>(ModelInfo::new(
     "Sensors",
     "Sensor dynamics for the signals flight controllers use: first-order lag, sample-and-hold, bias and seeded white noise per channel",
     Variables::ALL,
@@ -703,7 +703,7 @@ mod tests {
     #[test]
     fn model_exchange_is_the_continuous_limit_of_the_co_simulation_step() {
         // the lag is exact in CS: RK4 of the ME derivative in steps of h/τ ≤ 0.02 is 1e-9 near
-        let worst = checks::continuous_limit::<State>(&LAGGED, &STEPPED, 1.0, 1e-2, 1e-3);
+        let worst = checks::continuous_limit::<State>(&[], &LAGGED, &STEPPED, 1.0, 1e-2, 1e-3);
         println!("1 s of a step, CS in steps of 10 ms against RK4 of ME in 1 ms: {worst:.1e}");
         assert!(worst < 1e-9, "{worst}");
         assert!(worst > 0.0, "the lags moved");

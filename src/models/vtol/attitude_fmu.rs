@@ -18,7 +18,7 @@ use crate::math::state_space::StateSpace;
 #[cfg(test)]
 const DEG: f64 = std::f64::consts::PI / 180.0;
 
-pub static INFO: ModelInfo = controller_info::<State, NX, NU, NY>(ModelInfo::new(
+pub static INFO: ModelInfo = controller_info::<State, _, _, _>(ModelInfo::new(
     "VtolAttitude",
     "Ducted-fan VTOL attitude and altitude controller (PID): angle errors through body-rate loops to elevator, aileron and rudder equivalents, mixed into four vane commands (eqs. 23-24, pitch and roll first); altitude through climb rate to the rotor speed around hover",
     Variables::ALL,
@@ -471,10 +471,12 @@ mod me_tests {
         let wanted = values.real(VARIABLES.outputs.vr(Outputs::rotor_speed_cmd));
         let mut inputs = OFF_TRIM.to_vec();
         inputs.push(("rotor_speed", wanted));
-        let worst = checks::continuous_limit::<State>(&inputs, &[], 2.0, 1e-5, 1e-3);
+        let worst = checks::continuous_limit::<State>(&[], &inputs, &[], 2.0, 1e-5, 1e-3);
         println!("2 s, CS in steps of 10 us against RK4 of ME in 1 ms: {worst:.1e}");
         assert!(worst < 1e-5, "{worst}");
-        assert!(checks::continuous_limit::<State>(&inputs, &[], 2.0, 2e-2, 1e-3) > 10.0 * worst);
+        assert!(
+            checks::continuous_limit::<State>(&[], &inputs, &[], 2.0, 2e-2, 1e-3) > 10.0 * worst
+        );
     }
 
     #[test]

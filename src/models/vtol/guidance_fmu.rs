@@ -9,7 +9,7 @@ use nalgebra::Vector2;
 use super::guidance::{
     continuous, length, step, Commands, Derivatives, Gains, Inputs, Outputs, State, States, NX,
 };
-use super::mission::{Mission, MissionSource, PAPER_SCENARIO};
+use super::mission::{Mission, MissionSource, PAPER_SCENARIO, SCENARIO_FILE};
 use crate::blocks::controller::{
     controller_info, finite, names_of, Continuous, Controller, ControllerFmu, ModelExchange, Ports,
 };
@@ -36,16 +36,13 @@ model_variables! {
 const NU: usize = 7;
 const NY: usize = 11;
 
-pub static INFO: ModelInfo = controller_info::<State, NX, NU, NY>(ModelInfo::new(
+pub static INFO: ModelInfo = controller_info::<State, _, _, _>(ModelInfo::new(
     "VtolGuidance",
     "Ducted-fan VTOL flight-path and velocity controller: flies a mission (takeoff, waypoints at a speed, hover, yaw, land, open attitude schedules) known beforehand, commanding pitch, roll, yaw and altitude",
     Variables::ALL,
     (0.0, 15.0, 0.01),
 ))
 .without_directional_derivative_in_co_simulation();
-
-/// The file in which an SSP's own copy of this FMU carries its mission.
-pub const SCENARIO_FILE: &str = "scenario.mission";
 
 /// The outputs of a guidance state and its commands.
 fn outputs(s: &State, u: &Inputs, c: &Commands) -> Outputs {
@@ -263,7 +260,7 @@ mod tests {
             ("psi", 0.3),
         ];
         let limit =
-            |cs_step| checks::continuous_limit_with::<State>(&hover, &[], &off, 2.0, cs_step, 1e-2);
+            |cs_step| checks::continuous_limit::<State>(&hover, &[], &off, 2.0, cs_step, 1e-2);
         let worst = limit(1e-4);
         println!("2 s, CS in steps of 0.1 ms against RK4 of ME in 10 ms: {worst:.1e}");
         assert!(worst < 1e-3, "{worst}");

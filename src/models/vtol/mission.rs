@@ -256,6 +256,9 @@ impl Mission {
     }
 }
 
+/// The file in which an SSP's own copy of VtolGuidance.fmu carries its mission.
+pub const SCENARIO_FILE: &str = "scenario.mission";
+
 // Where the text comes from, declared as the FMU's variables.
 variables! {
     /// Where the mission comes from.

@@ -374,13 +374,10 @@ impl Model for Wind {
 
     fn directional_derivative(
         &self,
-        _time: f64,
         _values: &Values,
-        _direction: Direction,
-        out: &mut [f64],
-    ) -> Result<(), String> {
-        out.fill(0.0);
-        Ok(())
+        direction: Direction,
+    ) -> Result<Vec<f64>, String> {
+        Ok(vec![0.0; direction.unknowns.len()])
     }
 }
 
@@ -412,11 +409,12 @@ mod tests {
         }
         let mut out = [1.0; 3];
         let direction = Direction {
+            time: 1.0,
             unknowns: &[11, 12, 13],
             knowns: &[24, 25, 26],
             seed: &[1.0; 3],
         };
-        (wind.directional_derivative(1.0, &values, direction, &mut out)).unwrap();
+        out.copy_from_slice(&wind.directional_derivative(&values, direction).unwrap());
         assert_eq!(out, [0.0; 3]);
         assert!(INFO.continuous_states().is_empty());
     }

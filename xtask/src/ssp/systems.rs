@@ -117,7 +117,7 @@ fn ducted_fan_mission() -> System {
 
 /// The file VtolGuidance reads its mission from, in its FMU's resources (in every SSP tool: a
 /// String parameter is not set by all of them).
-const MISSION_FILE: &str = flightfmu::models::vtol::guidance_fmu::SCENARIO_FILE;
+const MISSION_FILE: &str = flightfmu::models::vtol::mission::SCENARIO_FILE;
 
 /// The mission of `DuctedFanMission`.
 const VTOL_MISSION: &str = include_str!("../../../paths/square.mission");
