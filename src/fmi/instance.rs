@@ -461,14 +461,14 @@ fn finite_outputs<M: Model>(values: &Values) -> Result<(), String> {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::fmi::declare::{input, output, parameter};
     use crate::fmi::ModelInfo;
 
-    /// y = gain · u; an initialization with gain 0 fails.
+    /// y = gain · u; an initialization with gain 0 fails. Co-Simulation only.
     #[derive(Clone)]
-    struct Gain;
+    pub(crate) struct Gain;
 
     static VARIABLES: [Variable; 3] = [
         parameter("1", 2.0)

@@ -324,3 +324,73 @@ pub unsafe fn get_directional_derivative<M: Model>(
         done(i.directional_derivative(F, unknowns, knowns, seed, out))
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use std::cell::RefCell;
+    use std::ffi::{CStr, CString};
+
+    use super::*;
+    use crate::fmi::instance::tests::Gain;
+
+    thread_local! {
+        static LOGGED: RefCell<Vec<String>> = const { RefCell::new(Vec::new()) };
+    }
+
+    /// The layer logs with the format "%s" and one string: that string is the message.
+    unsafe extern "C" fn logger(
+        _: fmi2ComponentEnvironment,
+        _: fmi2String,
+        _: fmi2Status,
+        _: fmi2String,
+        _: fmi2String,
+        text: *const c_char,
+    ) {
+        let text = CStr::from_ptr(text).to_string_lossy().into_owned();
+        LOGGED.with(|l| l.borrow_mut().push(text));
+    }
+
+    type Logger = unsafe extern "C" fn(
+        fmi2ComponentEnvironment,
+        fmi2String,
+        fmi2Status,
+        fmi2String,
+        fmi2String,
+        *const c_char,
+    );
+
+    #[test]
+    fn a_co_simulation_only_model_refuses_model_exchange_saying_so() {
+        let functions = fmi2CallbackFunctions {
+            // SAFETY: the layer passes exactly one variadic argument, a C string.
+            logger: unsafe {
+                std::mem::transmute::<Option<Logger>, fmi2CallbackLogger>(Some(logger))
+            },
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: std::ptr::null_mut(),
+        };
+        let (name, guid) = (c"gain", CString::new(Gain::info().guid()).unwrap());
+        let instantiate = |kind| unsafe {
+            instantiate::<Gain>(
+                name.as_ptr(),
+                kind,
+                guid.as_ptr(),
+                std::ptr::null(),
+                &functions,
+                0,
+                0,
+            )
+        };
+        assert!(instantiate(fmi2ModelExchange).is_null());
+        let logged = LOGGED.with(|l| l.borrow().join("\n"));
+        assert!(
+            logged.contains("Gain implements Co-Simulation only"),
+            "{logged}"
+        );
+        let c = instantiate(fmi2CoSimulation);
+        assert!(!c.is_null());
+        unsafe { free_instance::<Gain>(c) };
+    }
+}
