@@ -380,15 +380,16 @@ fn manifest_name(manifest: &str, section: &str) -> Option<String> {
     Some(line.split('"').nth(1)?.to_string())
 }
 
-#[test]
-fn the_workspace_builds_one_cdylib_for_each_listed_fmu_named_after_its_model() {
+/// The (package, library) names of the crates in the workspace folder `folder`, sorted;
+/// the workspace must take every crate there.
+fn workspace_crates(folder: &str) -> Vec<(String, String)> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let workspace = std::fs::read_to_string(root.join("Cargo.toml")).unwrap();
     assert!(
-        workspace.contains("\"fmus/*\""),
-        "the workspace takes every crate in fmus/"
+        workspace.contains(&format!("\"{folder}/*\"")),
+        "the workspace takes every crate in {folder}/"
     );
-    let mut crates: Vec<(String, String)> = std::fs::read_dir(root.join("fmus"))
+    let mut crates: Vec<(String, String)> = std::fs::read_dir(root.join(folder))
         .unwrap()
         .map(|entry| {
             let manifest =
@@ -400,6 +401,12 @@ fn the_workspace_builds_one_cdylib_for_each_listed_fmu_named_after_its_model() {
         })
         .collect();
     crates.sort();
+    crates
+}
+
+#[test]
+fn the_workspace_builds_one_cdylib_for_each_listed_fmu_named_after_its_model() {
+    let crates = workspace_crates("fmus");
     let mut listed: Vec<(String, String)> = FMUS
         .iter()
         .map(|f| (f.package.to_string(), f.info.identifier.to_string()))
@@ -410,24 +417,7 @@ fn the_workspace_builds_one_cdylib_for_each_listed_fmu_named_after_its_model() {
 
 #[test]
 fn the_workspace_builds_one_fmi3_cdylib_for_each_listed_fmu() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let workspace = std::fs::read_to_string(root.join("Cargo.toml")).unwrap();
-    assert!(
-        workspace.contains("\"fmus3/*\""),
-        "the workspace takes every crate in fmus3/"
-    );
-    let mut crates: Vec<(String, String)> = std::fs::read_dir(root.join("fmus3"))
-        .unwrap()
-        .map(|entry| {
-            let manifest =
-                std::fs::read_to_string(entry.unwrap().path().join("Cargo.toml")).unwrap();
-            (
-                manifest_name(&manifest, "package").unwrap(),
-                manifest_name(&manifest, "lib").unwrap(),
-            )
-        })
-        .collect();
-    crates.sort();
+    let crates = workspace_crates("fmus3");
     // `cargo xtask dist` finds them by these names (xtask/src/package.rs).
     let mut listed: Vec<(String, String)> = FMUS
         .iter()

@@ -7,9 +7,10 @@
 
 mod common;
 
+use common::{attribute, dist_file, unpack};
+
 use std::ffi::{c_void, CStr, CString};
-use std::io::Read;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::Mutex;
 
 use flightfmu::fmi::fmi3::ffi::*;
@@ -136,25 +137,6 @@ type Deserialize =
     unsafe extern "C" fn(fmi3Instance, *const fmi3Byte, usize, *mut fmi3FMUState) -> fmi3Status;
 type Free = unsafe extern "C" fn(fmi3Instance);
 
-/// `dist/fmi3/<identifier>.fmu`.
-fn archive(identifier: &str) -> PathBuf {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("dist/fmi3")
-        .join(format!("{identifier}.fmu"));
-    assert!(
-        path.exists(),
-        "{} is missing: run `cargo xtask dist` first",
-        path.display()
-    );
-    path
-}
-
-fn attribute<'a>(element: &'a str, name: &str) -> Option<&'a str> {
-    let key = format!(" {name}=\"");
-    let start = element.find(&key)? + key.len();
-    Some(&element[start..start + element[start..].find('"')?])
-}
-
 /// An unpacked FMI 3.0 FMU with this platform's library loaded.
 struct Fmu3 {
     library: libloading::Library,
@@ -166,22 +148,13 @@ struct Fmu3 {
 impl Fmu3 {
     fn load(info: &'static ModelInfo) -> Fmu3 {
         let id = info.identifier;
-        let mut zip = zip::ZipArchive::new(std::fs::File::open(archive(id)).unwrap()).unwrap();
         // A folder of its own for every load: the tests run in parallel, and a library file
         // written over while another test has it loaded would crash that test.
         static LOADS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
         let n = LOADS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         let dir =
             std::env::temp_dir().join(format!("flightfmu-fmi3-{}-{id}-{n}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&dir);
-        for i in 0..zip.len() {
-            let mut entry = zip.by_index(i).unwrap();
-            let path = dir.join(entry.name().unwrap().as_ref());
-            std::fs::create_dir_all(path.parent().unwrap()).unwrap();
-            let mut bytes = Vec::new();
-            entry.read_to_end(&mut bytes).unwrap();
-            std::fs::write(&path, bytes).unwrap();
-        }
+        unpack(&dist_file(&format!("fmi3/{id}.fmu")), &dir);
         let xml = std::fs::read_to_string(dir.join("modelDescription.xml")).unwrap();
         let token = attribute(&xml, "instantiationToken").unwrap().to_string();
         let folder = match (std::env::consts::ARCH, std::env::consts::OS) {

@@ -14,6 +14,11 @@ def dist(name: str) -> str:
     return path
 
 
+def dist3(name: str) -> str:
+    """dist/fmi3/<name>, the FMI 3.0 archive or system."""
+    return dist(os.path.join("fmi3", name))
+
+
 @pytest.fixture(autouse=True, scope="session")
 def quiet_libcosim():
     """libcosim logs every FMU load and unload at debug level; keep its warnings and errors."""

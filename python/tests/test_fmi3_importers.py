@@ -1,26 +1,17 @@
 """The FMI 3.0 archives of `dist/fmi3/` through importers that share no code with ours: fmpy
 (its FMI 3.0 schema validation, simulate_fmu in Co-Simulation for all eight and in Model
-Exchange with CVode for the plants) and the Reference FMUs' fmusim (FMUSIM: CS for all eight, ME
-for the plants), each clean. fmpy's FMI 3.0 Co-Simulation gives the FMI 2.0 archive's outputs
+Exchange with CVode for the plants), each clean; the Reference FMUs' fmusim runs both versions'
+archives in test_importers.py. fmpy's FMI 3.0 Co-Simulation gives the FMI 2.0 archive's outputs
 to the bit (the same model code behind both)."""
 
 from __future__ import annotations
 
-import os
-
 import numpy as np
 import pytest
-from conftest import ROOT, dist, importer
+from conftest import dist, dist3
 from fmpy import read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
-from test_importers import FMUS, PLANTS, default_experiment, input_file, run, trim_inputs
-
-
-def dist3(name: str) -> str:
-    path = os.path.join(ROOT, "dist", "fmi3", name)
-    if not os.path.exists(path):
-        pytest.fail(f"{path} is missing: run `cargo xtask dist` first")
-    return path
+from test_importers import FMUS, PLANTS, default_experiment, trim_inputs
 
 
 def real_outputs(fmu: str) -> list[str]:
@@ -67,44 +58,3 @@ def test_fmpy_integrates_the_fmi3_plant_as_model_exchange_with_cvode(name):
         difference = np.abs(me[output] - cs[output]).max()
         print(f"{name} FMI 3.0 in fmpy, ME (CVode) against CS: {output} {difference:.1e}")
         assert difference < 1e-5, (output, difference)
-
-
-@pytest.mark.parametrize("name", FMUS)
-def test_fmusim_co_simulates_the_fmi3_archive_cleanly_with_fmpys_numbers(name, tmp_path):
-    fmusim = importer("FMUSIM")
-    fmu = dist3(f"{name}.fmu")
-    stop, step = default_experiment(fmu)
-    trim = trim_inputs(name, stop)
-    inputs = input_file(trim, tmp_path / "in.csv")
-    out = tmp_path / "out.csv"
-    p = run([fmusim, "--interface-type", "cs", "--stop-time", repr(stop), "--output-interval", repr(step),
-             "--log-level", "warning", *(["--input-file", *inputs] if inputs else []), "--output-file", str(out),
-             fmu], tmp_path, tmp_path)
-    assert p.returncode == 0 and not p.stdout.strip() and not p.stderr.strip(), p.stdout + p.stderr
-    theirs = np.genfromtxt(out, delimiter=",", names=True, deletechars="")
-    ours = simulate_fmu(fmu, stop_time=stop, output_interval=step, fmi_type="CoSimulation", input=trim)
-    assert len(theirs) == len(ours) == round(stop / step) + 1
-    for output in real_outputs(fmu):
-        np.testing.assert_allclose(theirs[output], ours[output], rtol=1e-12, atol=1e-12, err_msg=output)
-
-
-@pytest.mark.parametrize("name", PLANTS)
-def test_fmusim_integrates_the_fmi3_plant_as_model_exchange_cleanly(name, tmp_path):
-    fmusim = importer("FMUSIM")
-    fmu = dist3(f"{name}.fmu")
-    stop, step = default_experiment(fmu)
-    trim = trim_inputs(name, stop)
-    inputs = input_file(trim, tmp_path / "in.csv")
-    out = tmp_path / "out.csv"
-    p = run([fmusim, "--interface-type", "me", "--solver", "cvode", "--tolerance", "1e-6", "--stop-time", repr(stop),
-             "--output-interval", repr(step), "--log-level", "warning",
-             *(["--input-file", *inputs] if inputs else []), "--output-file", str(out), fmu], tmp_path, tmp_path)
-    assert p.returncode == 0 and not p.stdout.strip() and not p.stderr.strip(), p.stdout + p.stderr
-    theirs = np.genfromtxt(out, delimiter=",", names=True, deletechars="")
-    ours = simulate_fmu(fmu, stop_time=stop, output_interval=step, fmi_type="CoSimulation", input=trim)
-    np.testing.assert_allclose(theirs["time"][-1], stop)
-    for output, tolerance in [("h", 1e-6), ("pos_n", 1e-6), ("theta", 1e-9), ("vt", 1e-9)]:
-        at = [np.searchsorted(theirs["time"], t + 1e-9, side="right") - 1 for t in ours["time"]]
-        difference = np.abs(theirs[output][at] - ours[output]).max()
-        print(f"{name} FMI 3.0 in fmusim (ME, CVODE at 1e-6) against CS: {output} {difference:.1e}")
-        assert difference < tolerance, (output, difference)

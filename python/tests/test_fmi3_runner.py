@@ -15,7 +15,7 @@ import zipfile
 
 import numpy as np
 import pytest
-from conftest import ROOT, dist
+from conftest import ROOT, dist, dist3
 
 from flightfmu import reference
 from flightfmu.runner import RunError, read_ssd, run
@@ -25,17 +25,6 @@ from test_runner_failures import controller_fmu, system  # noqa: F401 (the fixtu
 FMUS = ["F16", "DuctedFan", "FixedWingGuidance", "FixedWingAutopilot", "Sensors", "Wind", "VtolAttitude",
         "VtolGuidance"]
 SYSTEMS = ["F16PaperPath", "DuctedFanPaperAttitude", "F16OpenLoop", "DuctedFanMission"]
-
-
-def dist3(name: str) -> str:
-    """dist/fmi3/<name>: skipped when missing, failed in CI."""
-    path = os.path.join(ROOT, "dist", "fmi3", name)
-    if not os.path.exists(path):
-        message = f"{path} is missing: `cargo xtask dist` writes the FMI 3.0 archives to dist/fmi3/"
-        if os.environ.get("CI") == "true":
-            pytest.fail(message)
-        pytest.skip(f"FMI 3.0 tests skipped: {message}")
-    return path
 
 
 def largest_difference(a: np.ndarray, b: np.ndarray, columns=None) -> tuple[float, str]:

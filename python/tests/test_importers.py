@@ -18,7 +18,7 @@ import zipfile
 
 import numpy as np
 import pytest
-from conftest import ROOT, dist, importer
+from conftest import ROOT, dist, dist3, importer
 from fmpy import read_model_description, simulate_fmu
 
 FMUS = ["F16", "DuctedFan", "FixedWingGuidance", "FixedWingAutopilot", "Sensors", "Wind", "VtolGuidance",
@@ -123,13 +123,19 @@ def test_fmucheck_integrates_the_plant_as_model_exchange_with_no_error_and_no_wa
     assert abs(rows["h"][-1] - rows["h"][0]) < {"F16": 5.0, "DuctedFan": 1e-3}[name], rows["h"][[0, -1]]
 
 
+# The archive of each FMI version.
+ARCHIVE = {"2.0": dist, "3.0": dist3}
+
+
+@pytest.mark.parametrize("version", ARCHIVE)
 @pytest.mark.parametrize("name", PLANTS)
-def test_fmusim_integrates_the_plant_as_model_exchange_as_it_flies_in_co_simulation(name, tmp_path):
+def test_fmusim_integrates_the_plant_as_model_exchange_as_it_flies_in_co_simulation(name, version, tmp_path):
     """fmusim's CVODE on the Model Exchange interface over the default experiment (the F16 at its
     trim, the ducted fan at rest on its legs), with no message at level warning; the steady
-    flight is the Co-Simulation run's (measured: within 1.5e-12 m in h, 1.2e-9 m in pos_n)."""
+    flight is the Co-Simulation run's (measured: within 1.5e-12 m in h, 1.2e-9 m in pos_n), in
+    both FMI versions."""
     fmusim = importer("FMUSIM")
-    fmu = dist(f"{name}.fmu")
+    fmu = ARCHIVE[version](f"{name}.fmu")
     stop, step = default_experiment(fmu)
     trim = trim_inputs(name, stop)
     inputs = input_file(trim, tmp_path / "in.csv")
@@ -144,7 +150,7 @@ def test_fmusim_integrates_the_plant_as_model_exchange_as_it_flies_in_co_simulat
     for output, tolerance in [("h", 1e-6), ("pos_n", 1e-6), ("theta", 1e-9), ("vt", 1e-9)]:
         at = [np.searchsorted(theirs["time"], t + 1e-9, side="right") - 1 for t in ours["time"]]
         difference = np.abs(theirs[output][at] - ours[output]).max()
-        print(f"{name} in fmusim (ME, CVODE at 1e-6) against Co-Simulation: {output} {difference:.1e}")
+        print(f"{name} FMI {version} in fmusim (ME, CVODE at 1e-6) against CS: {output} {difference:.1e}")
         assert difference < tolerance, (output, difference)
 
 
@@ -233,13 +239,14 @@ def test_fmusim_integrates_the_controller_as_model_exchange_as_it_runs_in_co_sim
 
 # --- fmusim -------------------------------------------------------------------------------------
 
+@pytest.mark.parametrize("version", ARCHIVE)
 @pytest.mark.parametrize("name", FMUS)
-def test_fmusim_simulates_it_with_the_numbers_of_fmpy(name, tmp_path):
+def test_fmusim_simulates_it_with_the_numbers_of_fmpy(name, version, tmp_path):
     """A CS run over the default experiment (the F16 at its trim), with no message at level
     warning: the same outputs as fmpy's simulate_fmu, row by row (fmusim writes 16 significant
-    digits)."""
+    digits), in both FMI versions."""
     fmusim = importer("FMUSIM")
-    fmu = dist(f"{name}.fmu")
+    fmu = ARCHIVE[version](f"{name}.fmu")
     stop, step = default_experiment(fmu)
     trim = trim_inputs(name, stop)
     inputs = input_file(trim, tmp_path / "in.csv")
@@ -253,7 +260,7 @@ def test_fmusim_simulates_it_with_the_numbers_of_fmpy(name, tmp_path):
     assert len(theirs) == len(ours) == round(stop / step) + 1
     np.testing.assert_allclose(theirs["time"], ours["time"], rtol=0, atol=1e-9)
     outputs = [v.name for v in read_model_description(fmu).modelVariables
-               if v.causality == "output" and v.type in ("Real", "Integer", "Boolean")]
+               if v.causality == "output" and v.type in ("Real", "Integer", "Boolean", "Float64", "Int32")]
     assert outputs
     for output in outputs:
         np.testing.assert_allclose(theirs[output], ours[output].astype(float), rtol=1e-12, atol=1e-12,

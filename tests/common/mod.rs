@@ -169,10 +169,11 @@ pub fn assert_state_restores<T: PartialEq + std::fmt::Debug>(
     first
 }
 
-pub fn dist_fmu(identifier: &str) -> PathBuf {
+/// `dist/<relative>`, which `cargo xtask dist` builds.
+pub fn dist_file(relative: &str) -> PathBuf {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("dist")
-        .join(format!("{identifier}.fmu"));
+        .join(relative);
     assert!(
         path.exists(),
         "{} is missing: run `cargo xtask dist` (or `cargo xtask test`) first",
@@ -181,7 +182,26 @@ pub fn dist_fmu(identifier: &str) -> PathBuf {
     path
 }
 
-fn attribute<'a>(element: &'a str, name: &str) -> Option<&'a str> {
+pub fn dist_fmu(identifier: &str) -> PathBuf {
+    dist_file(&format!("{identifier}.fmu"))
+}
+
+/// Unpacks the archive `archive` into `dir`, made anew.
+pub fn unpack(archive: &Path, dir: &Path) {
+    let mut zip = zip::ZipArchive::new(std::fs::File::open(archive).unwrap()).unwrap();
+    let _ = std::fs::remove_dir_all(dir);
+    for i in 0..zip.len() {
+        let mut entry = zip.by_index(i).unwrap();
+        let path = dir.join(entry.name().unwrap().as_ref());
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        let mut bytes = Vec::new();
+        entry.read_to_end(&mut bytes).unwrap();
+        std::fs::write(&path, bytes).unwrap();
+    }
+}
+
+/// The value of attribute `name` in the XML element text `element`.
+pub fn attribute<'a>(element: &'a str, name: &str) -> Option<&'a str> {
     let key = format!(" {name}=\"");
     let start = element.find(&key)? + key.len();
     Some(&element[start..start + element[start..].find('"')?])
@@ -190,19 +210,9 @@ fn attribute<'a>(element: &'a str, name: &str) -> Option<&'a str> {
 impl Fmu {
     /// Unpacks `dist/<identifier>.fmu` into a directory of its own and loads it.
     pub fn load(identifier: &str, unpack_as: &str) -> Fmu {
-        let archive = std::fs::File::open(dist_fmu(identifier)).unwrap();
-        let mut zip = zip::ZipArchive::new(archive).unwrap();
         let dir =
             std::env::temp_dir().join(format!("flightfmu-test-{}-{unpack_as}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&dir);
-        for i in 0..zip.len() {
-            let mut entry = zip.by_index(i).unwrap();
-            let path = dir.join(entry.name().unwrap().as_ref());
-            std::fs::create_dir_all(path.parent().unwrap()).unwrap();
-            let mut bytes = Vec::new();
-            entry.read_to_end(&mut bytes).unwrap();
-            std::fs::write(&path, bytes).unwrap();
-        }
+        unpack(&dist_fmu(identifier), &dir);
         let xml = std::fs::read_to_string(dir.join("modelDescription.xml")).unwrap();
         let guid = attribute(&xml, "guid").unwrap().to_string();
         let variables = xml

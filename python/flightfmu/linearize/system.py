@@ -203,14 +203,7 @@ class Held:
         self.calls = calls(md, directory, instance, self.messages, cs=True)
         self.fmu = self.calls.fmu
 
-    set, put, get = Plant.set, Plant.put, Plant.get
-
-    def free(self):
-        if self.fmu is not None:
-            if self.initialized:
-                self.fmu.terminate()
-            self.fmu.freeInstance()
-            self.fmu = None
+    set, put, get, free = Plant.set, Plant.put, Plant.get, Plant.free
 
 
 def operating_point(ssp: str, overrides, work: str, at: float | None = None, hold=()):
